@@ -1,0 +1,1 @@
+# Google Benchmark programs; bench/run_benchmarks.sh runs the whole-case benchmarks.

@@ -1,0 +1,1 @@
+# ib::solver — the IB solver (filled in by the solver work).

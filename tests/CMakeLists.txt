@@ -1,0 +1,2 @@
+# Tests mirror the source tree: tests/libfibregen/<module>/, tests/libib/<module>/, tests/tools/.
+add_subdirectory(libfibregen)
