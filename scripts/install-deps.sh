@@ -12,10 +12,12 @@ packages=(
   occt-misc python3-numpy python3-matplotlib
 )
 
+# One dpkg-query for all packages: prints "name status" for each installed one.
+mapfile -t installed < <(dpkg-query -W -f='${Package} ${Status}\n' "${packages[@]}" 2>/dev/null |
+                         awk '$NF == "installed" {print $1}')
 missing=()
 for p in "${packages[@]}"; do
-  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
-  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+  [[ " ${installed[*]} " == *" $p "* ]] || missing+=("$p")
 done
 
 if ((${#missing[@]} == 0)); then

@@ -5,8 +5,10 @@
 // model that a scene does not use costs nothing.
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 #include <string>
+#include <vector>
 
 namespace ib {
 
@@ -20,6 +22,14 @@ class ForceModel {
 
   // Stored elastic energy [J] at X (0 for non-conservative loads such as pressure).
   virtual double energy(const Eigen::Matrix3Xd& X, double t) const = 0;
+
+  // Adds the tangent stiffness K = -dF/dX (3N x 3N, entry (3i+a, 3j+b)) as triplets, for the
+  // structure-only static solver (Newton). Returns false if the model has no analytic
+  // tangent; the static solver then falls back to dynamic relaxation.
+  virtual bool add_tangent(const Eigen::Matrix3Xd& /*X*/, double /*t*/,
+                           std::vector<Eigen::Triplet<double>>& /*K*/) const {
+    return false;
+  }
 
   // Short name for logs and timing tables ("springs", "tethers", "pressure:leaflet").
   virtual std::string name() const = 0;

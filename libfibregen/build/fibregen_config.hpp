@@ -1,0 +1,61 @@
+#pragma once
+// The fibregen config (docs/fibregen.md), parsed once into typed structs:
+//   { "unit": "mm", "mesh_size": 0.5,
+//     "surfaces": { "anterior": {"E": 5.4e6, "thickness": 1.0e-4}, "*": {...} },
+//     "chords":   { "chord_*": {"E": 3.0e8, "area": 4.0e-7} },
+//     "tethers":  { "annulus": {"stiffness": 1.0e4}, "papillary_*": {"stiffness": 1.0e5} } }
+// `unit` is the mesh's length unit; mesh_size is in that unit; material values are SI.
+// Keys of surfaces/chords/tethers are physical-group names or globs (`*`, `?`).
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fg {
+
+enum class LengthUnit { m, cm, mm, um };
+
+double metres_per_unit(LengthUnit unit);
+const char* unit_name(LengthUnit unit);
+
+struct SurfaceRule {
+  std::string pattern;   // group name or glob
+  std::string material;  // material name written to the network (default: the pattern)
+  double E = 0.0;          // Young's modulus [Pa]
+  double thickness = 0.0;  // [m]
+};
+
+struct ChordRule {
+  std::string pattern;
+  double E = 0.0;     // [Pa]
+  double area = 0.0;  // cross-section A_c [m^2]
+};
+
+struct TetherRule {
+  std::string pattern;
+  double stiffness = 0.0;  // [N/m]
+};
+
+struct FibregenConfig {
+  std::string file;  // where it came from, for messages
+  LengthUnit unit = LengthUnit::m;
+  double mesh_size = 0.0;  // in `unit`; 0 = unset (a .geo keeps its own sizes)
+  std::vector<SurfaceRule> surfaces;  // in file order
+  std::vector<ChordRule> chords;
+  std::vector<TetherRule> tethers;
+};
+
+// Throws InputError naming the file and the key on unknown keys, wrong types, missing or
+// non-positive values.
+FibregenConfig read_fibregen_config(const std::filesystem::path& file);
+FibregenConfig parse_fibregen_config(const std::string& json_text, const std::string& where);
+
+// The config with every default filled in, as JSON text (recorded in the network's source).
+std::string resolved_config_json(const FibregenConfig& config);
+
+// Glob match: `*` any run of characters (also none), `?` one character.
+bool glob_match(std::string_view pattern, std::string_view name);
+bool is_glob(std::string_view pattern);
+
+}  // namespace fg

@@ -1,0 +1,233 @@
+// The gmsh backend of read_mesh: .msh files (2.2 and 4.1), .geo scripts and STEP/IGES CAD,
+// all through gmsh's C++ API. This is the only translation unit that includes gmsh.h.
+//
+// gmsh 4.8.4 pitfalls handled here (docs/fibregen.md, TOOLCHAIN.md): the API throws
+// std::string; Mesh.Algorithm=8 segfaults, so quads come from Frontal-Delaunay (6) with
+// blossom full-quad recombination (3); IGES faces arrive unsewn (Geometry.OCCSewFaces=1).
+#include "mesh/read_mesh.hpp"
+#include "mesh/triangle_split.hpp"
+
+#include "network/input_error.hpp"
+
+#include <fmt/format.h>
+#include <gmsh.h>
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+#include <unordered_map>
+
+namespace fg {
+namespace {
+
+// One gmsh session per import: nothing of gmsh's global state outlives the call.
+class GmshSession {
+ public:
+  GmshSession() {
+    gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 0);
+  }
+  ~GmshSession() { gmsh::finalize(); }
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+};
+
+// gmsh node tags -> dense indices into QuadMesh::nodes.
+class NodeTable {
+ public:
+  explicit NodeTable(double unit_scale) {
+    std::vector<std::size_t> tags;
+    std::vector<double> coord, parametric;
+    gmsh::model::mesh::getNodes(tags, coord, parametric, -1, -1, false, false);
+    nodes.resize(3, static_cast<Eigen::Index>(tags.size()));
+    const std::size_t max_tag = tags.empty() ? 0 : *std::max_element(tags.begin(), tags.end());
+    index_.assign(max_tag + 1, -1);
+    for (std::size_t k = 0; k < tags.size(); ++k) {
+      index_[tags[k]] = static_cast<MeshIndex>(k);
+      for (int d = 0; d < 3; ++d) nodes(d, static_cast<Eigen::Index>(k)) = unit_scale * coord[3 * k + d];
+    }
+  }
+  MeshIndex operator()(std::size_t tag) const {
+    if (tag >= index_.size() || index_[tag] < 0)
+      throw InputError(fmt::format("element refers to node {}, which the mesh does not define", tag));
+    return index_[tag];
+  }
+  Eigen::Matrix3Xd nodes;
+
+ private:
+  std::vector<MeshIndex> index_;
+};
+
+std::string element_kind(int type) {
+  std::string name;
+  int dim = 0, order = 0, num_nodes = 0, num_primary = 0;
+  std::vector<double> local;
+  gmsh::model::mesh::getElementProperties(type, name, dim, order, num_nodes, local, num_primary);
+  return fmt::format("'{}' (gmsh element type {})", name, type);
+}
+
+std::string group_name(int dim, int tag) {
+  std::string name;
+  gmsh::model::getPhysicalName(dim, tag, name);
+  return name.empty() ? std::to_string(tag) : name;  // unnamed physical group: its number
+}
+
+struct Group {
+  std::string name;
+  std::vector<int> entities;
+};
+
+// Physical groups of dimension dim; for surfaces without any physical group, every surface
+// entity forms one unnamed surface "".
+std::vector<Group> groups_of_dim(int dim) {
+  gmsh::vectorpair physical;
+  gmsh::model::getPhysicalGroups(physical, dim);
+  std::vector<Group> groups;
+  for (const auto& [d, tag] : physical) {
+    Group g{group_name(d, tag), {}};
+    gmsh::model::getEntitiesForPhysicalGroup(d, tag, g.entities);
+    groups.push_back(std::move(g));
+  }
+  if (groups.empty() && dim == 2) {
+    gmsh::vectorpair entities;
+    gmsh::model::getEntities(entities, 2);
+    Group g{"", {}};
+    for (const auto& e : entities) g.entities.push_back(e.second);
+    groups.push_back(std::move(g));
+  }
+  return groups;
+}
+
+void set_quad_meshing_options(const MeshImportOptions& options) {
+  gmsh::option::setNumber("Mesh.Algorithm", 6);  // 8 segfaults in gmsh 4.8.4
+  gmsh::option::setNumber("Mesh.RecombineAll", 1);
+  gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 3);  // blossom full-quad
+  if (options.mesh_size > 0) {
+    gmsh::option::setNumber("Mesh.MeshSizeMin", options.mesh_size);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", options.mesh_size);
+  }
+}
+
+void load_model(const std::filesystem::path& file, MeshKind kind, const MeshImportOptions& options) {
+  switch (kind) {
+    case MeshKind::gmsh_mesh:
+      gmsh::open(file.string());
+      break;
+    case MeshKind::gmsh_geometry:
+      gmsh::open(file.string());
+      set_quad_meshing_options(options);  // after open: overrides the script's own choices
+      gmsh::model::mesh::generate(2);
+      break;
+    case MeshKind::cad: {
+      if (options.mesh_size <= 0)
+        throw InputError("a CAD file is meshed here and needs \"mesh_size\" in the config");
+      gmsh::option::setNumber("Geometry.OCCSewFaces", 1);  // IGES faces arrive unsewn
+      gmsh::option::setNumber("Geometry.OCCFixDegenerated", 1);
+      gmsh::option::setNumber("Geometry.OCCFixSmallEdges", 1);
+      gmsh::option::setNumber("Geometry.OCCFixSmallFaces", 1);
+      gmsh::vectorpair shapes;
+      gmsh::model::occ::importShapes(file.string(), shapes, false);
+      gmsh::model::occ::synchronize();
+      set_quad_meshing_options(options);
+      gmsh::model::mesh::generate(2);
+      break;
+    }
+    case MeshKind::assimp:
+      break;
+  }
+}
+
+QuadMesh extract_mesh(const MeshImportOptions& options, std::vector<std::string>& warnings) {
+  NodeTable node(options.unit_scale);
+  QuadMesh mesh;
+  mesh.nodes = std::move(node.nodes);
+
+  std::vector<std::array<MeshIndex, 4>> quads;
+  std::vector<Triangle> triangles;
+  std::set<int> taken;  // an entity in two physical surfaces is imported once
+  for (const Group& group : groups_of_dim(2)) {
+    const int surface = static_cast<int>(mesh.surface_names.size());
+    mesh.surface_names.push_back(group.name);
+    for (int entity : group.entities) {
+      if (!taken.insert(entity).second) {
+        warnings.push_back(fmt::format(
+            "surface entity {} is in more than one physical surface; kept in the first, not in '{}'",
+            entity, group.name));
+        continue;
+      }
+      std::vector<int> types;
+      std::vector<std::vector<std::size_t>> tags, conn;
+      gmsh::model::mesh::getElements(types, tags, conn, 2, entity);
+      for (std::size_t t = 0; t < types.size(); ++t) {
+        const auto& c = conn[t];
+        if (types[t] == 3) {
+          for (std::size_t k = 0; k < c.size(); k += 4) {
+            quads.push_back({node(c[k]), node(c[k + 1]), node(c[k + 2]), node(c[k + 3])});
+            mesh.quad_surface.push_back(surface);
+          }
+        } else if (types[t] == 2) {
+          for (std::size_t k = 0; k < c.size(); k += 3)
+            triangles.push_back({{node(c[k]), node(c[k + 1]), node(c[k + 2])}, surface});
+        } else {
+          throw InputError(fmt::format("surface '{}' (element {}) has elements of kind {}; only 4-node "
+                                       "quadrangles and 3-node triangles are supported",
+                                       group.name, tags[t].front(), element_kind(types[t])));
+        }
+      }
+    }
+  }
+  mesh.quads.resize(4, static_cast<Eigen::Index>(quads.size()));
+  for (std::size_t k = 0; k < quads.size(); ++k)
+    for (int a = 0; a < 4; ++a) mesh.quads(a, static_cast<Eigen::Index>(k)) = quads[k][static_cast<std::size_t>(a)];
+
+  for (const Group& group : groups_of_dim(1)) {
+    CurveGroup curve{group.name, {}};
+    for (int entity : group.entities) {
+      std::vector<int> types;
+      std::vector<std::vector<std::size_t>> tags, conn;
+      gmsh::model::mesh::getElements(types, tags, conn, 1, entity);
+      for (std::size_t t = 0; t < types.size(); ++t) {
+        if (types[t] != 1)
+          throw InputError(fmt::format("curve '{}' (element {}) has elements of kind {}; only 2-node lines "
+                                       "are supported", group.name, tags[t].front(), element_kind(types[t])));
+        for (std::size_t k = 0; k < conn[t].size(); k += 2)
+          curve.lines.push_back({node(conn[t][k]), node(conn[t][k + 1])});
+      }
+    }
+    mesh.curves.push_back(std::move(curve));
+  }
+  for (const Group& group : groups_of_dim(0)) {
+    PointGroup points{group.name, {}};
+    for (int entity : group.entities) {
+      std::vector<int> types;
+      std::vector<std::vector<std::size_t>> tags, conn;
+      gmsh::model::mesh::getElements(types, tags, conn, 0, entity);
+      for (const auto& c : conn)
+        for (std::size_t tag : c) points.nodes.push_back(node(tag));
+    }
+    mesh.points.push_back(std::move(points));
+  }
+
+  const MeshIndex split = split_triangles_into_quads(mesh, triangles);
+  if (split > 0)
+    warnings.push_back(fmt::format("{} triangles split into three quads each ({} quads)", split, 3 * split));
+  return mesh;
+}
+
+}  // namespace
+
+QuadMesh read_gmsh_mesh(const std::filesystem::path& file, MeshKind kind, const MeshImportOptions& options,
+                        std::vector<std::string>& warnings) {
+  try {
+    GmshSession session;
+    load_model(file, kind, options);
+    return extract_mesh(options, warnings);
+  } catch (const std::string& gmsh_error) {  // gmsh 4.8 throws its last error message
+    throw InputError(fmt::format("{}: gmsh: {}", file.string(), gmsh_error.empty() ? "could not read the file" : gmsh_error));
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", file.string(), e.what()));
+  }
+}
+
+}  // namespace fg

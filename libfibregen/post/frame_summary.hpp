@@ -1,0 +1,45 @@
+#pragma once
+// Per-region maxima of the element quantities and where they occur, chord maxima and the
+// largest displacement of one frame (summary.json, docs/ibpost.md).
+
+#include "post/element_fields.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace fg {
+
+struct Maximum {
+  double value = -std::numeric_limits<double>::infinity();
+  Index index = -1;  // element, segment or point id (-1: none)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // current position [m]
+};
+
+struct RegionMaxima {
+  std::string region;
+  Index num_elements = 0;
+  std::vector<std::string> names;  // scalar_fields() names
+  std::vector<Maximum> maxima;     // same order; position = element centre c
+};
+
+struct ChordMaxima {
+  std::string chord;
+  Maximum stretch, tension, stress;  // over its segments; position = segment midpoint
+};
+
+struct FrameSummary {
+  double time = 0.0;
+  std::int64_t step = 0;
+  std::vector<RegionMaxima> regions;
+  std::vector<ChordMaxima> chords;
+  Maximum point_displacement;  // |X - X_network| over all points, position = current
+  Maximum node_displacement;   // over rebuilt element nodes, index = element
+};
+
+FrameSummary summarise_frame(const PostModel& model, const ElementFields& elements,
+                             const SegmentFields& segments, const Eigen::Matrix3Xd& X, double time,
+                             std::int64_t step);
+
+}  // namespace fg

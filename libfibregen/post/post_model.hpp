@@ -1,0 +1,35 @@
+#pragma once
+// What ibpost needs from a network, prepared once and reused for every frame: each
+// element's reference fibre points and rebuilt reference quad, the springs of its two
+// fibres, its thickness, and for each segment the chord it belongs to.
+
+#include "element/quad_reconstruction.hpp"
+#include "network/network.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace fg {
+
+struct PostModel {
+  const Network* network = nullptr;  // not owned; must outlive the model
+  // Per element k (in network order):
+  std::vector<ElementPoints> reference;  // fibre points at the network's positions
+  std::vector<QuadNodes> reference_nodes;  // Eqs. 7-8 applied to `reference`
+  // Springs a1-c, c-a3 (fibre 1), b1-c, c-b3 (fibre 2): indices into network->segments.
+  std::vector<std::array<Index, 4>> springs;
+  std::vector<double> thickness;  // h of the element's material [m]
+  // Per segment: index into network->chords, or -1 for a leaflet segment.
+  std::vector<Index> segment_chord;
+};
+
+// The fibre points of element k at positions X (3 x #points).
+ElementPoints element_points(const Element& e, const Eigen::Matrix3Xd& X);
+
+// Throws InputError (prefixed with `where`, usually the network file) when an element's
+// fibre springs are missing from the segment list, its reference shape is degenerate
+// (parallel fibres) or its region/material is out of range.
+PostModel build_post_model(const Network& network, const std::string& where);
+
+}  // namespace fg

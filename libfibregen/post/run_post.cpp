@@ -1,0 +1,305 @@
+#include "post/run_post.hpp"
+
+#include "network/frame_io.hpp"
+#include "network/input_error.hpp"
+#include "network/network_io.hpp"
+#include "post/atomic_file.hpp"
+#include "post/elements_csv.hpp"
+#include "post/frame_summary.hpp"
+#include "post/plot_data.hpp"
+#include "post/pvd_series.hpp"
+#include "post/staged_output.hpp"
+#include "post/summary_json.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <limits>
+
+namespace fs = std::filesystem;
+
+namespace fg {
+namespace {
+
+// One frame to process: a frame file of the results, or the positions file.
+struct FrameSource {
+  fs::path file;
+  double time = 0.0;
+  std::int64_t step = 0;
+};
+
+std::vector<FrameSource> select_frames(const PostOptions& o, const Network& net) {
+  if (o.positions) return {{*o.positions, 0.0, 0}};
+  const auto frames = list_frames(*o.results);
+  if (frames.empty())
+    throw InputError(fmt::format("{}: no frame files (frames/frame_<step>.bin)", o.results->string()));
+  for (const FrameInfo& f : frames)
+    if (f.num_points != static_cast<std::uint64_t>(net.num_points()))
+      throw InputError(fmt::format("{}: {} points, but the network {} has {}", f.path.string(),
+                                   f.num_points, o.network.string(), net.num_points()));
+  std::vector<FrameInfo> chosen;
+  switch (o.frames) {
+    case FrameSelection::all: chosen = frames; break;
+    case FrameSelection::last: chosen = {frames.back()}; break;
+    case FrameSelection::times: {
+      // Nearest frame; a time outside the run (by more than half the mean spacing) is an error.
+      const double t0 = frames.front().time, t1 = frames.back().time;
+      const double slack = frames.size() > 1 ? (t1 - t0) / (frames.size() - 1) / 2
+                                             : 1e-12 * std::max(1.0, std::abs(t0));
+      for (double t : o.times) {
+        if (t < t0 - slack || t > t1 + slack)
+          throw InputError(fmt::format("--frames: time {} s is outside the run's frames [{}, {}] s",
+                                       t, t0, t1));
+        const auto best = std::min_element(frames.begin(), frames.end(), [t](auto& a, auto& b) {
+          return std::abs(a.time - t) < std::abs(b.time - t);
+        });
+        if (chosen.empty() || chosen.back().step != best->step) chosen.push_back(*best);
+      }
+      std::sort(chosen.begin(), chosen.end(), [](auto& a, auto& b) { return a.step < b.step; });
+      chosen.erase(std::unique(chosen.begin(), chosen.end(),
+                               [](auto& a, auto& b) { return a.step == b.step; }),
+                   chosen.end());
+      break;
+    }
+  }
+  std::vector<FrameSource> out;
+  for (const FrameInfo& f : chosen) out.push_back({f.path, f.time, f.step});
+  return out;
+}
+
+Eigen::Matrix3Xd load_positions(const PostOptions& o, const FrameSource& src, const Network& net) {
+  Eigen::Matrix3Xd X;
+  if (o.positions) {
+    X = read_network(src.file).points;
+  } else {
+    X = read_frame(src.file).points;
+  }
+  if (X.cols() != net.num_points())
+    throw InputError(fmt::format("{}: {} points, but the network {} has {}", src.file.string(),
+                                 X.cols(), o.network.string(), net.num_points()));
+  if (!X.allFinite())
+    throw InputError(fmt::format("{}: positions hold a NaN or infinity", src.file.string()));
+  return X;
+}
+
+// The trailing number of a file name ("fluid_000000120.vti" -> 120), or -1.
+std::int64_t trailing_number(const fs::path& p) {
+  const std::string s = p.stem().string();
+  std::size_t end = s.size(), begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(s[begin - 1]))) --begin;
+  return begin == end ? -1 : std::stoll(s.substr(begin, std::min<std::size_t>(end - begin, 18)));
+}
+
+// The fluid snapshot for the chosen frame: the one whose step is nearest.
+std::optional<fs::path> find_snapshot(const fs::path& results, std::int64_t step) {
+  std::vector<fs::path> found;
+  for (auto it = fs::recursive_directory_iterator(results); it != fs::recursive_directory_iterator(); ++it) {
+    if (it.depth() > 2) it.disable_recursion_pending();
+    if (it->is_regular_file() && it->path().extension() == ".vti") found.push_back(it->path());
+  }
+  if (found.empty()) return std::nullopt;
+  std::sort(found.begin(), found.end());
+  return *std::min_element(found.begin(), found.end(), [step](auto& a, auto& b) {
+    return std::abs(trailing_number(a) - step) < std::abs(trailing_number(b) - step);
+  });
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q(1, '\'');
+  for (char c : s) {
+    if (c == '\'')
+      q.append("'\\''");
+    else
+      q.push_back(c);
+  }
+  q.push_back('\'');
+  return q;
+}
+
+bool python_has_matplotlib(const std::string& python) {
+  const auto cmd = fmt::format("{} -c 'import numpy, matplotlib' >/dev/null 2>&1", shell_quote(python));
+  return std::system(cmd.c_str()) == 0;
+}
+
+// Runs ibplot.py; a failed plot is a warning, not an error (the numbers are written already).
+void run_plot(const PostOptions& o, const std::vector<std::string>& args, PostReport& report) {
+  std::string cmd = shell_quote(o.python);
+  cmd.push_back(' ');
+  cmd.append(shell_quote(o.plot_script.string()));
+  for (const auto& a : args) {
+    cmd.push_back(' ');
+    cmd.append(shell_quote(a));
+  }
+  spdlog::debug("plot: {}", cmd);
+  if (std::system(cmd.c_str()) != 0) report.warnings.push_back(fmt::format("plot failed: {}", cmd));
+}
+
+struct PlotInputs {
+  const std::vector<QuadNodes>* nodes = nullptr;
+  const ElementFields* fields = nullptr;
+  double time = 0.0;
+  std::optional<fs::path> probes, snapshot;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+};
+
+void make_plots(const PostOptions& o, const PlotInputs& in, const fs::path& dir, PostReport& report) {
+  if (!python_has_matplotlib(o.python)) {
+    report.warnings.push_back(fmt::format(
+        "{} lacks numpy or matplotlib (Debian: python3-numpy, python3-matplotlib; "
+        "scripts/install-deps.sh installs them): plots skipped",
+        o.python));
+    return;
+  }
+  if (o.plot_script.empty() || !fs::is_regular_file(o.plot_script)) {
+    report.warnings.push_back(fmt::format("plot script ibplot.py not found (\"{}\"): plots skipped",
+                                          o.plot_script.string()));
+    return;
+  }
+  const fs::path data = dir / ".plotdata", plots = dir / "plots";
+  fs::create_directories(data);
+  fs::create_directories(plots);
+
+  const ElementFields& f = *in.fields;
+  const std::size_t n = f.size();
+  write_npy(data / "quads.npy", n ? f.nodes[0][0].data() : nullptr, {n, 4, 3});
+  write_npy(data / "principal_green_strain.npy", f.principal_green_strain.data(), {n});
+  std::vector<double> fibre(n);
+  for (std::size_t k = 0; k < n; ++k) fibre[k] = std::max(f.fibre_strain[0][k], f.fibre_strain[1][k]);
+  write_npy(data / "fibre_strain.npy", fibre.data(), {n});
+  const std::string t = fmt::format("{:.6g}", in.time);
+  run_plot(o, {"valve", "--quads", (data / "quads.npy").string(), "--values",
+               (data / "principal_green_strain.npy").string(), "--label",
+               "first principal Green-Lagrange strain", "--time", t, "--out",
+               (plots / "valve_principal_green_strain.png").string()}, report);
+  run_plot(o, {"valve", "--quads", (data / "quads.npy").string(), "--values",
+               (data / "fibre_strain.npy").string(), "--label", "max fibre strain (whole fibre)",
+               "--time", t, "--out", (plots / "valve_fibre_strain.png").string()}, report);
+
+  if (in.probes)
+    run_plot(o, {"probes", "--csv", in.probes->string(), "--dp", o.probe_columns.pressure_difference,
+                 "--flow", o.probe_columns.flow, "--out", (plots / "probes.png").string()}, report);
+
+  if (in.snapshot) {
+    const double at = std::isfinite(o.slice_at) ? o.slice_at : in.centroid[o.slice_normal];
+    const FluidSlice s = read_fluid_slice(*in.snapshot, o.slice_normal, at);
+    write_npy(data / "speed.npy", s.speed.data(), {static_cast<std::size_t>(s.nv), static_cast<std::size_t>(s.nu)});
+    const auto trace = plane_trace(*in.nodes, s.normal_axis, s.at);
+    write_npy(data / "trace.npy", trace.empty() ? nullptr : trace[0].data(), {trace.size(), 4});
+    static constexpr const char* axis = "xyz";
+    run_plot(o, {"slice", "--speed", (data / "speed.npy").string(), "--trace",
+                 (data / "trace.npy").string(), "--extent",
+                 fmt::format("{},{},{},{}", s.u0, s.u1, s.v0, s.v1), "--axes",
+                 fmt::format("{},{}", axis[s.u_axis], axis[s.v_axis]), "--title",
+                 fmt::format("|u| on {} = {:.4g} m ({})", axis[s.normal_axis], s.at,
+                             in.snapshot->filename().string()),
+                 "--out", (plots / "fluid_slice.png").string()}, report);
+  }
+  fs::remove_all(data);
+}
+
+void list_written(const fs::path& root, PostReport& report) {
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) report.written.push_back(fs::relative(e.path(), root));
+  std::sort(report.written.begin(), report.written.end());
+}
+
+}  // namespace
+
+PostReport run_post(const PostOptions& o) {
+  if (o.results.has_value() == o.positions.has_value())
+    throw InputError("give either a results folder or --positions FILE");
+
+  // ---- inputs, all validated before anything is written ----
+  const Network net = read_network(o.network);
+  const PostModel model = build_post_model(net, o.network.string());
+  const std::vector<FrameSource> frames = select_frames(o, net);
+
+  std::optional<fs::path> probe_file;
+  std::optional<ProbeSeries> probes;
+  if (o.results && fs::is_regular_file(*o.results / "probes.csv")) {
+    probe_file = *o.results / "probes.csv";
+    probes = read_probes(*probe_file);
+  }
+  std::optional<fs::path> snapshot = o.snapshot;
+  if (snapshot && !fs::is_regular_file(*snapshot))
+    throw InputError(fmt::format("{}: no such fluid snapshot", snapshot->string()));
+  if (o.plots && !snapshot && o.results) snapshot = find_snapshot(*o.results, frames.back().step);
+
+  PostReport report;
+  const bool any_output = o.vtk || o.csv || o.summary || o.plots;
+  std::optional<StagedOutput> out;
+  if (any_output) out.emplace(o.output);
+
+  // ---- per frame ----
+  std::vector<PvdEntry> surface_series, fibre_series;
+  std::vector<FrameSummary> summaries;
+  ElementFields last;
+  Eigen::Matrix3Xd last_X;
+  for (const FrameSource& src : frames) {
+    Eigen::Matrix3Xd X = load_positions(o, src, net);
+    ElementFields fields = compute_element_fields(model, X);
+    const SegmentFields segments = compute_segment_fields(model, X);
+    summaries.push_back(summarise_frame(model, fields, segments, X, src.time, src.step));
+    if (o.vtk) {
+      const auto surface = fs::path("surface") / fmt::format("surface_{:09d}.vtp", src.step);
+      const auto fibres = fs::path("fibres") / fmt::format("fibres_{:09d}.vtp", src.step);
+      fs::create_directories(out->dir() / "surface");
+      fs::create_directories(out->dir() / "fibres");
+      write_surface_vtp(out->dir() / surface, net, fields, o.compression);
+      write_fibres_vtp(out->dir() / fibres, net, X, segments, o.compression);
+      surface_series.push_back({src.time, surface.generic_string()});
+      fibre_series.push_back({src.time, fibres.generic_string()});
+    }
+    spdlog::info("frame step {} t = {:.6g} s: {} elements", src.step, src.time, fields.size());
+    last = std::move(fields);
+    last_X = std::move(X);
+  }
+  report.frames = frames.size();
+
+  // ---- the chosen (last) frame and the series ----
+  if (o.vtk) {
+    write_pvd(out->dir() / "surface.pvd", surface_series);
+    write_pvd(out->dir() / "fibres.pvd", fibre_series);
+  }
+  if (o.csv) write_elements_csv(out->dir() / "elements.csv", net, last);
+  if (o.summary) {
+    SummaryInput s;
+    s.generator = o.generator;
+    s.network_file = o.network.string();
+    s.source = (o.results ? *o.results : *o.positions).string();
+    s.chosen = summaries.back();
+    s.frames = summaries;
+    if (probes) {
+      s.probe_file = probe_file->string();
+      s.valve = valve_events(*probes, o.probe_columns);
+      s.probe_names = probes->names;
+    }
+    write_file_atomically(out->dir() / "summary.json", summary_json_text(s));
+  }
+  if (o.plots) {
+    PlotInputs in;
+    in.nodes = &last.nodes;
+    in.fields = &last;
+    in.time = frames.back().time;
+    in.probes = probe_file;
+    in.snapshot = snapshot;
+    in.centroid = net.points.rowwise().mean();
+    make_plots(o, in, out->dir(), report);
+  }
+  if (o.export_network) {
+    Network moved = net;
+    moved.points = last_X;
+    write_network(*o.export_network, moved);
+  }
+  if (out) {
+    list_written(out->dir(), report);
+    out->commit();
+  }
+  for (const auto& w : report.warnings) spdlog::warn("{}", w);
+  return report;
+}
+
+}  // namespace fg

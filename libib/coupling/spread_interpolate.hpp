@@ -1,0 +1,32 @@
+#pragma once
+// Interpolation J and spreading S = J^* between grid fields and Lagrangian points
+// (Eqs. 3 and 5 of the paper, discretised with the delta kernel delta_h):
+//
+//   (J u)(X_k) = sum_x u(x) delta_h(x - X_k) hx hy hz        interpolation  [units of u]
+//   (S F)(x)   = sum_k F_k delta_h(x - X_k)                  spreading      [F / m^3]
+//
+// so that <S F, u>_h = sum_x (S F)(x).u(x) hx hy hz = sum_k F_k.(J u)(X_k) = <F, J u>
+// exactly (the same weights both ways): spreading conserves momentum and power.
+// F is a nodal force [N] per point; the spread field is a force density [N/m^3].
+
+#include "coupling/delta_weights.hpp"
+#include "grid/field.hpp"
+
+#include <vector>
+
+namespace ib {
+
+// U (3 x #points) = J u at the points of `weights` (resized).
+void interpolate(const DeltaWeights& weights, const VectorField& u, ThreadPool& pool,
+                 Eigen::Matrix3Xd& U);
+// s (#points) = J q.
+void interpolate(const DeltaWeights& weights, const ScalarField& q, ThreadPool& pool,
+                 Eigen::VectorXd& s);
+
+// f += S F for the forces F (3 x #points) [N] at the points of `weights`.
+// scratch: per-thread grids for SpreadStrategy::buffers (resized as needed; unused
+// otherwise).
+void spread(const DeltaWeights& weights, const Eigen::Matrix3Xd& F, const Grid& grid,
+            ThreadPool& pool, VectorField& f, std::vector<VectorField>& scratch);
+
+}  // namespace ib

@@ -1,0 +1,166 @@
+#include "fluid/navier_stokes_fft.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace ib {
+
+namespace {
+
+// Periodic neighbours of the row (j, k): linear index bases of the rows j +- 1 and k +- 1.
+struct RowNeighbours {
+  Index row, yp, ym, zp, zm;
+};
+
+RowNeighbours row_neighbours(const Grid& g, int j, int k) {
+  const int ny = g.n[1], nz = g.n[2];
+  const int jp = j + 1 == ny ? 0 : j + 1, jm = j == 0 ? ny - 1 : j - 1;
+  const int kp = k + 1 == nz ? 0 : k + 1, km = k == 0 ? nz - 1 : k - 1;
+  return {g.index(0, j, k), g.index(0, jp, k), g.index(0, jm, k), g.index(0, j, kp), g.index(0, j, km)};
+}
+
+// Calls body(rows) for every (j, k) row of the grid, the rows split between the threads.
+template <class F>
+void for_each_row(const Grid& g, ThreadPool& pool, F&& body) {
+  const Index rows = Index(g.n[1]) * g.n[2];
+  pool.parallel_for(rows, [&](Index begin, Index end, int) {
+    for (Index r = begin; r < end; ++r) body(row_neighbours(g, int(r % g.n[1]), int(r / g.n[1])));
+  });
+}
+
+}  // namespace
+
+NavierStokesFft::NavierStokesFft(const Grid& grid, const FluidParams& params, ThreadPool& pool,
+                                 FftPlanning planning, const std::string& wisdom_path)
+    : params_(params), pool_(pool), fft_(grid, pool, planning, wisdom_path),
+      range_(fft_.spectral_range()), rhs_(grid) {
+  for (int d = 0; d < 3; ++d) {
+    const int n = grid.n[std::size_t(d)];
+    const double h = grid.h(d);
+    auto& s = s_[std::size_t(d)];
+    auto& lam = lambda_[std::size_t(d)];
+    for (int m = range_.begin[std::size_t(d)]; m < range_.end[std::size_t(d)]; ++m) {
+      const double theta = 2.0 * std::numbers::pi * m / n;
+      s.push_back(std::sin(theta) / h);
+      const double half = std::sin(0.5 * theta);
+      lam.push_back(-4.0 * half * half / (h * h));
+    }
+  }
+  for (auto& c : spectral_) c = fft_.make_spectral();
+}
+
+template <class Factor>
+void NavierStokesFft::project_spectral(Factor factor) {
+  const auto [nx, ny, nz] = range_.n;
+  Complex* r0 = spectral_[0].data();
+  Complex* r1 = spectral_[1].data();
+  Complex* r2 = spectral_[2].data();
+  pool_.parallel_for(Index(ny) * nz, [&](Index begin, Index end, int) {
+    for (Index row = begin; row < end; ++row) {
+      const int j = int(row % ny), k = int(row / ny);
+      const double sy = s_[1][std::size_t(j)], sz = s_[2][std::size_t(k)];
+      const double lyz = lambda_[1][std::size_t(j)] + lambda_[2][std::size_t(k)];
+      const Index base = row * nx;
+      for (int i = 0; i < nx; ++i) {
+        const double sx = s_[0][std::size_t(i)];
+        const double s2 = sx * sx + sy * sy + sz * sz;
+        const double f = factor(lambda_[0][std::size_t(i)] + lyz);
+        const Index c = base + i;
+        if (s2 > 0.0) {
+          const Complex q = (sx * r0[c] + sy * r1[c] + sz * r2[c]) / s2;
+          r0[c] = f * (r0[c] - sx * q);
+          r1[c] = f * (r1[c] - sy * q);
+          r2[c] = f * (r2[c] - sz * q);
+        } else {
+          r0[c] *= f;
+          r1[c] *= f;
+          r2[c] *= f;
+        }
+      }
+    }
+  });
+}
+
+void NavierStokesFft::convection(const VectorField& u, VectorField& N) {
+  const Grid& g = grid();
+  if (N.size() != g.size()) N = VectorField(g);
+  const int nx = g.n[0];
+  const double q[3] = {0.25 / g.h(0), 0.25 / g.h(1), 0.25 / g.h(2)};
+  const double* U[3] = {u[0].data(), u[1].data(), u[2].data()};
+  double* out[3] = {N[0].data(), N[1].data(), N[2].data()};
+  for_each_row(g, pool_, [&](const RowNeighbours& r) {
+    for (int i = 0; i < nx; ++i) {
+      const Index c = r.row + i;
+      // neighbour nodes +e_d and -e_d
+      const Index plus[3] = {r.row + (i + 1 == nx ? 0 : i + 1), r.yp + i, r.zp + i};
+      const Index minus[3] = {r.row + (i == 0 ? nx - 1 : i - 1), r.ym + i, r.zm + i};
+      for (int a = 0; a < 3; ++a) {
+        double sum = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          const double up = U[a][plus[d]], um = U[a][minus[d]];
+          // u_d (u_a+ - u_a-) + (u_d+ u_a+ - u_d- u_a-), over 4 h_d
+          sum += q[d] * (U[d][c] * (up - um) + U[d][plus[d]] * up - U[d][minus[d]] * um);
+        }
+        out[a][c] = sum;
+      }
+    }
+  });
+}
+
+void NavierStokesFft::advance(const VectorField& u, const VectorField& g, double dt,
+                              VectorField& u_next) {
+  const Grid& gr = grid();
+  const double a = 0.5 * dt * params_.viscosity / params_.density;
+  const int nx = gr.n[0];
+  const double w[3] = {a / (gr.h(0) * gr.h(0)), a / (gr.h(1) * gr.h(1)), a / (gr.h(2) * gr.h(2))};
+  const double centre = 1.0 - 2.0 * (w[0] + w[1] + w[2]);
+  // rhs = (I + a L) u + dt g, with the 7-point L.
+  for (int d = 0; d < 3; ++d) {
+    const double* U = u[d].data();
+    const double* G = g[d].data();
+    double* R = rhs_[d].data();
+    for_each_row(gr, pool_, [&](const RowNeighbours& r) {
+      for (int i = 0; i < nx; ++i) {
+        const Index c = r.row + i;
+        const Index xp = r.row + (i + 1 == nx ? 0 : i + 1), xm = r.row + (i == 0 ? nx - 1 : i - 1);
+        R[c] = centre * U[c] + w[0] * (U[xp] + U[xm]) + w[1] * (U[r.yp + i] + U[r.ym + i]) +
+               w[2] * (U[r.zp + i] + U[r.zm + i]) + dt * G[c];
+      }
+    });
+  }
+  fft_.forward(rhs_, spectral_);
+  const double inv_n = 1.0 / double(gr.size());
+  project_spectral([&](double lambda) { return inv_n / (1.0 - a * lambda); });
+  if (u_next.size() != gr.size()) u_next = VectorField(gr);
+  fft_.inverse(spectral_, u_next, false);
+}
+
+void NavierStokesFft::project(VectorField& u) {
+  fft_.forward(u, spectral_);
+  const double inv_n = 1.0 / double(grid().size());
+  project_spectral([&](double) { return inv_n; });
+  fft_.inverse(spectral_, u, false);
+}
+
+void NavierStokesFft::pressure(const VectorField& g, ScalarField& p) {
+  fft_.forward(g, spectral_);
+  const auto [nx, ny, nz] = range_.n;
+  const double scale = params_.density / double(grid().size());
+  Complex* out = spectral_[0].data();
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Index c = i + Index(nx) * (j + Index(ny) * k);
+        const double sx = s_[0][std::size_t(i)], sy = s_[1][std::size_t(j)], sz = s_[2][std::size_t(k)];
+        const double s2 = sx * sx + sy * sy + sz * sz;
+        // D.G p = D.g:  -|s|^2 p = i s.g
+        out[c] = s2 > 0.0 ? Complex(0.0, -scale / s2) *
+                                (sx * spectral_[0][std::size_t(c)] + sy * spectral_[1][std::size_t(c)] +
+                                 sz * spectral_[2][std::size_t(c)])
+                          : Complex(0.0);
+      }
+  if (p.size() != grid().size()) p = ScalarField(grid());
+  fft_.inverse(spectral_[0], p, false);
+}
+
+}  // namespace ib

@@ -1,0 +1,58 @@
+#pragma once
+// Penalty contact between surfaces that share no point (leaflets that coapt under back
+// pressure must not pass through each other). Points of two partner groups closer than the
+// contact distance d repel like a compressed spring of rest length d:
+//   F_p = k (r - d) (X_q - X_p)/r for r = |X_q - X_p| < d,   energy 1/2 k (d - r)^2,
+// i.e. the spring law of spring_kernel.hpp, active only in compression. The force is
+// continuous at r = d; the tangent jumps there (Newton's line search copes).
+//
+// Point-to-point contact holds surfaces apart only if d is at least about the spacing of
+// their fibre points (otherwise a point can slip between two of the other surface): choose
+// d >= ~1.5 x the point spacing. Pairs are found with a uniform-grid hash of cell d.
+
+#include "forces/force_model.hpp"
+#include "forces/point_hash.hpp"
+#include "network/network.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ib {
+
+struct ContactParams {
+  double distance = 0.0;   // contact distance d [m]
+  double stiffness = 0.0;  // penalty k [N/m]
+};
+
+class ContactPenalty final : public ForceModel {
+ public:
+  // points: global indices taking part; group[k] the group of points[k] (0 .. G-1);
+  // partners: G x G, row-major, nonzero where two groups are in contact with each other.
+  ContactPenalty(std::vector<fg::Index> points, std::vector<int> group,
+                 std::vector<char> partners, ContactParams params);
+
+  // The pairs (global indices) currently in contact.
+  std::vector<std::pair<fg::Index, fg::Index>> pairs(const Eigen::Matrix3Xd& X) const;
+
+  void add_forces(const Eigen::Matrix3Xd& X, double t, Eigen::Matrix3Xd& F) const override;
+  double energy(const Eigen::Matrix3Xd& X, double t) const override;
+  bool add_tangent(const Eigen::Matrix3Xd& X, double t,
+                   std::vector<Eigen::Triplet<double>>& K) const override;
+  std::string name() const override { return "contact"; }
+
+ private:
+  std::vector<fg::Index> points_;
+  std::vector<int> group_;
+  std::vector<char> partners_;
+  int groups_;
+  ContactParams params_;
+};
+
+// Contact between the regions of one network (placed at point_offset) that share no point:
+// each point takes the region of the first element that holds it. Returns null when no two
+// regions are partners.
+std::unique_ptr<ContactPenalty> make_region_contact(const fg::Network& net, fg::Index point_offset,
+                                                    ContactParams params);
+
+}  // namespace ib

@@ -1,0 +1,50 @@
+#include "forces/network_forces.hpp"
+
+#include "network/input_error.hpp"
+
+#include <fmt/format.h>
+
+namespace ib {
+
+std::unique_ptr<SpringForces> make_springs(const fg::Network& net, const Placement& at) {
+  if (net.segments.empty()) return nullptr;
+  auto springs = std::make_unique<SpringForces>();
+  springs->append(net.segments, at.point_offset);
+  return springs;
+}
+
+std::unique_ptr<TetherForces> make_tethers(const fg::Network& net, const Placement& at) {
+  if (net.tethers.empty()) return nullptr;
+  auto tethers = std::make_unique<TetherForces>();
+  tethers->append(net.tethers, at.point_offset, at.translate);
+  return tethers;
+}
+
+std::unique_ptr<PressureLoad> make_pressure_load(const fg::Network& net, const std::string& region,
+                                                 const PressureRamp& ramp, PressureSide side,
+                                                 PressureSplit split, const Placement& at) {
+  fg::Index r = -1;
+  std::string known;
+  for (std::size_t k = 0; k < net.regions.size(); ++k) {
+    if (net.regions[k].name == region) r = static_cast<fg::Index>(k);
+    if (!known.empty()) known += ", ";
+    known += net.regions[k].name;
+  }
+  if (r < 0)
+    throw fg::InputError(fmt::format("pressure load: no region \"{}\" in network (regions: {})",
+                                     region, known.empty() ? "none" : known));
+  std::vector<PressureElement> elements;
+  for (const fg::Element& e : net.elements) {
+    if (e.region != r) continue;
+    PressureElement pe{e.points, e.recon};
+    for (fg::Index& k : pe.points) k += at.point_offset;
+    elements.push_back(pe);
+  }
+  return std::make_unique<PressureLoad>(region, std::move(elements), ramp, side, split);
+}
+
+Eigen::Matrix3Xd placed_points(const fg::Network& net, const Placement& at) {
+  return net.points.colwise() + at.translate;
+}
+
+}  // namespace ib

@@ -1,0 +1,37 @@
+#pragma once
+// Builders of the force models of one network placed in a scene: its points start at
+// `point_offset` in the global position array (several structures are concatenated) and
+// are translated by `translate`. The builders return null for an empty set, so ForceSum
+// skips what a network does not have.
+
+#include "forces/pressure_load.hpp"
+#include "forces/spring_forces.hpp"
+#include "forces/tether_forces.hpp"
+#include "network/network.hpp"
+
+#include <memory>
+#include <string>
+
+namespace ib {
+
+struct Placement {
+  fg::Index point_offset = 0;
+  Eigen::Vector3d translate = Eigen::Vector3d::Zero();  // [m]
+};
+
+// All the network's segments (leaflet fibres and chords) as one SpringForces.
+std::unique_ptr<SpringForces> make_springs(const fg::Network& net, const Placement& at = {});
+
+// The network's tethers; anchors move with the placement.
+std::unique_ptr<TetherForces> make_tethers(const fg::Network& net, const Placement& at = {});
+
+// A pressure load on the elements of the named region. Throws fg::InputError naming the
+// region and the ones that exist if the network has no such region.
+std::unique_ptr<PressureLoad> make_pressure_load(const fg::Network& net, const std::string& region,
+                                                 const PressureRamp& ramp, PressureSide side,
+                                                 PressureSplit split, const Placement& at = {});
+
+// The network's points, placed: 3 x #points [m].
+Eigen::Matrix3Xd placed_points(const fg::Network& net, const Placement& at = {});
+
+}  // namespace ib

@@ -1,0 +1,116 @@
+#pragma once
+// The immersed-boundary time step (Eqs. 1-5 of the paper), second order in time:
+// Peskin's midpoint rule for the structure, Crank-Nicolson viscosity and Adams-Bashforth-2
+// convection for the fluid (docs/numerics.md has the equations). One step reads
+//
+//   U^n       = J(X^n) u^n                                    interpolate
+//   X^{n+1/2} = X^n + dt/2 U^n                                 move points (predictor)
+//   F^{n+1/2} = sum of the force models at X^{n+1/2}           forces       (Eq. 2)
+//   f^{n+1/2} = S(X^{n+1/2}) F^{n+1/2} (+ body force)          spread       (Eq. 3)
+//   rho [(u^{n+1}-u^n)/dt + 3/2 N(u^n) - 1/2 N(u^{n-1})]
+//       = -grad p + mu L (u^{n+1}+u^n)/2 + f^{n+1/2},  div u^{n+1} = 0      fluid (Eqs. 1, 4)
+//   X^{n+1}   = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1})/2         move points  (Eq. 5)
+//
+// with J the interpolation and S = J^* the spreading of coupling/spread_interpolate.hpp.
+// With convection off, N is never computed. Every field a second-order restart needs is in
+// IbState, so writing IbState to a checkpoint and reading it back resumes bit-identically.
+
+#include "fluid/fft_planning.hpp"
+#include "forces/force_model.hpp"
+#include "grid/field.hpp"
+#include "grid/grid.hpp"
+#include "kernels/kernel_type.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ib {
+
+struct IbParams {
+  double density = 1000.0;    // rho [kg/m^3]
+  double viscosity = 1.0e-3;  // dynamic viscosity mu [Pa s]
+  bool convection = true;     // false: Stokes (the convective term is not computed at all)
+  KernelType kernel = KernelType::ib4;
+  int threads = 1;            // worker threads (1 = everything on the calling thread)
+  FftPlanning fft_planning = FftPlanning::measure;
+  // Points whose positions never change (e.g. fixed wall points). They are not advected,
+  // their delta weights are computed once, and their forces are still spread.
+  std::vector<Index> fixed_points;
+};
+
+// Everything that evolves. A checkpoint must store all of it (bit-identical resume).
+struct IbState {
+  double t = 0.0;          // time [s]
+  std::int64_t step = 0;   // steps taken
+  Eigen::Matrix3Xd X;      // fibre-point positions, 3 x #points [m]
+  VectorField u;           // fluid velocity on the grid nodes [m/s]
+  // Convective term N(u^{n-1}) of the previous step [m/s^2], for Adams-Bashforth 2.
+  // Empty (size 0) before the first step and when convection is off; the first step then
+  // uses N(u^{-1}) := N(u^0).
+  VectorField convection_prev;
+};
+
+// A state at rest: t = 0, the given points, u = 0.
+IbState make_state(const Grid& grid, Eigen::Matrix3Xd X);
+
+// Adds an Eulerian force density [N/m^3] at time t (e.g. a flow-forcing zone) to f, given
+// the current velocity u. Called once per step at t^{n+1/2} (with u = u^n) and by pressure().
+using BodyForce = std::function<void(double t, const VectorField& u, VectorField& f)>;
+
+// Wall-clock seconds spent in each phase, summed over steps.
+struct PhaseTimes {
+  double fft = 0.0;          // forward + inverse transforms of the fluid solve
+  double spread = 0.0;
+  double interpolate = 0.0;
+  double weights = 0.0;      // delta-kernel weights and their spreading schedule
+  double forces = 0.0;       // the force models
+  double rest = 0.0;         // convection, right-hand side, Fourier-space solve, point moves
+  double total = 0.0;        // whole steps
+  std::int64_t steps = 0;
+};
+
+class IbIntegrator {
+ public:
+  // forces: not owned, must outlive the integrator. wisdom_path: FFTW wisdom file, read if
+  // present and rewritten after planning ("" = none).
+  IbIntegrator(const Grid& grid, const IbParams& params, std::vector<const ForceModel*> forces,
+               const std::string& wisdom_path = "");
+  ~IbIntegrator();
+  IbIntegrator(const IbIntegrator&) = delete;
+  IbIntegrator& operator=(const IbIntegrator&) = delete;
+
+  // Advances state by dt [s] (one step of the scheme above).
+  void step(IbState& state, double dt);
+
+  // The pressure [Pa] of the state, up to a constant (zero mean), from the discrete
+  // Poisson equation D.G p = D.(f - rho N(u)) with f = S(X) F(X) + body force at state.t.
+  // Computed only when called (4 FFTs).
+  ScalarField pressure(const IbState& state);
+
+  // Interpolation with the integrator's kernel at arbitrary points (probes): 1 x #points
+  // and 3 x #points.
+  Eigen::VectorXd interpolate(const ScalarField& field, const Eigen::Matrix3Xd& at);
+  Eigen::Matrix3Xd interpolate(const VectorField& field, const Eigen::Matrix3Xd& at);
+
+  double kinetic_energy(const IbState& state) const;  // rho/2 sum |u|^2 hx hy hz [J]
+  double max_speed(const IbState& state) const;       // max over nodes of |u| [m/s]
+  double elastic_energy(const IbState& state) const;  // sum of the force models' energy [J]
+
+  void set_body_force(BodyForce body_force);
+
+  const Grid& grid() const;
+  const IbParams& params() const;
+  const PhaseTimes& timings() const;
+  void reset_timings();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ib

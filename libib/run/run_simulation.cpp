@@ -1,0 +1,281 @@
+#include "run/run_simulation.hpp"
+
+#include "integrators/ib_integrator.hpp"
+#include "network/input_error.hpp"
+#include "output/progress_line.hpp"
+#include "output/results_folder.hpp"
+#include "output/vti_writer.hpp"
+#include "run/blowup_guard.hpp"
+#include "run/run_json.hpp"
+#include "run/run_static.hpp"
+#include "run/scene_setup.hpp"
+#include "run/state_checkpoint.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace ib {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+Grid grid_of(const FluidSpec& f) { return Grid({f.box[0], f.box[1], f.box[2]}, f.grid); }
+
+// u = A sin(kx x) cos(ky y), v = -A (kx/ky) cos(kx x) sin(ky y), w = 0 on the nodes:
+// divergence-free in the continuum, and for the discrete central divergence when nx = ny
+// (otherwise the first projection removes an O(h^2) remainder).
+void set_taylor_green(const Grid& g, double A, VectorField& u) {
+  const double kx = 2.0 * std::numbers::pi / g.L[0], ky = 2.0 * std::numbers::pi / g.L[1];
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) {
+        const Eigen::Vector3d x = g.node(i, j, k);
+        u[0](i, j, k) = A * std::sin(kx * x[0]) * std::cos(ky * x[1]);
+        u[1](i, j, k) = -A * (kx / ky) * std::cos(kx * x[0]) * std::sin(ky * x[1]);
+        u[2](i, j, k) = 0.0;
+      }
+}
+
+std::vector<std::string> probe_columns(const Scene& scene) {
+  std::vector<std::string> cols;
+  for (const auto& p : scene.probes) {
+    if (p.type == ProbeType::pressure) cols.push_back(p.name);
+    else
+      for (const char* c : {"_u", "_v", "_w"}) cols.push_back(p.name + c);
+  }
+  return cols;
+}
+
+// What the checkpoint must match on resume, and the guard's reference energy.
+json checkpoint_metadata(const Scene& scene, const Grid& grid, Index num_points, double initial_energy) {
+  return {{"grid", grid.n}, {"points", num_points}, {"dt", scene.time.dt},
+          {"initial_energy", initial_energy}};
+}
+
+class Outputs {
+ public:
+  Outputs(const Scene& scene, ResultsFolder& folder, IbIntegrator& integ)
+      : scene_(scene), folder_(folder), integ_(integ) {
+    for (const auto& p : scene.probes) {
+      auto& at = p.type == ProbeType::pressure ? pressure_at_ : velocity_at_;
+      at.conservativeResize(3, at.cols() + 1);
+      at.col(at.cols() - 1) = p.at;
+    }
+  }
+
+  void write(const IbState& s, const GuardSample& g, bool snapshot) {
+    folder_.write_frame(fg::Frame{s.t, s.step, s.X});
+    const bool need_pressure = pressure_at_.cols() > 0 || (snapshot && scene_.snapshots.pressure);
+    ScalarField p;
+    if (need_pressure) p = integ_.pressure(s);  // 4 FFTs: only when something reads it
+    if (!scene_.probes.empty()) {
+      const Eigen::VectorXd pv = pressure_at_.cols() > 0 ? integ_.interpolate(p, pressure_at_) : Eigen::VectorXd();
+      const Eigen::Matrix3Xd uv = velocity_at_.cols() > 0 ? integ_.interpolate(s.u, velocity_at_) : Eigen::Matrix3Xd();
+      std::vector<double> row;
+      Eigen::Index ip = 0, iv = 0;
+      for (const auto& probe : scene_.probes) {
+        if (probe.type == ProbeType::pressure) row.push_back(pv[ip++]);
+        else {
+          for (int d = 0; d < 3; ++d) row.push_back(uv(d, iv));
+          ++iv;
+        }
+      }
+      folder_.add_probe_row(s.t, row);
+    }
+    folder_.add_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic});
+    if (snapshot) write_snapshot(s, p);
+  }
+
+ private:
+  void write_snapshot(const IbState& s, const ScalarField& p) const {
+    const Grid& grid = integ_.grid();
+    VtiGrid vg{grid.n, Eigen::Vector3d::Zero(), grid.spacing()};
+    std::vector<VtiField> fields;
+    if (scene_.snapshots.velocity) {
+      VtiField u{"velocity", 3, std::vector<double>(std::size_t(3 * grid.size()))};
+      for (Index c = 0; c < grid.size(); ++c)
+        for (int d = 0; d < 3; ++d) u.data[std::size_t(3 * c + d)] = s.u[d][c];
+      fields.push_back(std::move(u));
+    }
+    if (scene_.snapshots.pressure)
+      fields.push_back({"pressure", 1, std::vector<double>(p.data(), p.data() + p.size())});
+    write_vti(folder_.snapshot_path(s.step), vg, fields);
+  }
+
+  const Scene& scene_;
+  ResultsFolder& folder_;
+  IbIntegrator& integ_;
+  Eigen::Matrix3Xd pressure_at_, velocity_at_;
+};
+
+GuardSample sample_of(const IbState& s, IbIntegrator& integ, double dt) {
+  const Grid& g = integ.grid();
+  const double h = std::min({g.h(0), g.h(1), g.h(2)});
+  const double speed = integ.max_speed(s);
+  return {s.step, s.t, speed, speed * dt / h, integ.kinetic_energy(s), integ.elastic_energy(s)};
+}
+
+std::string blowup_message(const GuardSample& g, const std::string& what, const SceneSetup& setup,
+                           const Scene& scene, const Grid& grid, const std::string& checkpoint) {
+  std::string msg = fmt::format("blow-up at step {}, t = {:.6g} s: {}", g.step, g.time, what);
+  if (setup.stiffest.stiffness > 0.0) {
+    // An IB point moves with about a grid cell of fluid; a spring s on that mass has the
+    // period 2 pi sqrt(m / s), which an explicit step must resolve (an estimate only).
+    const double h = std::min({grid.h(0), grid.h(1), grid.h(2)});
+    const double t_spring = std::sqrt(scene.fluid.density * h * h * h / setup.stiffest.stiffness);
+    msg += fmt::format(". The stiffest spring is {} with stiffness {:.4g} N/m; its time scale "
+                       "sqrt(rho h^3 / s) = {:.3g} s against dt = {:.3g} s",
+                       setup.stiffest.what, setup.stiffest.stiffness, t_spring, scene.time.dt);
+  }
+  msg += checkpoint.empty() ? ". No checkpoint was written."
+                            : fmt::format(". The last good checkpoint is {}.", checkpoint);
+  return msg;
+}
+
+RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
+  const auto t_start = Clock::now();
+  RunTimes times;
+
+  // ---- setup -----------------------------------------------------------------------------
+  SceneSetup setup = setup_scene(scene);
+  const Grid grid = grid_of(scene.fluid);
+  IbParams params;
+  params.density = scene.fluid.density;
+  params.viscosity = scene.fluid.viscosity;
+  params.convection = scene.fluid.convection;
+  params.kernel = scene.kernel;
+  params.threads = opt.threads;
+  params.fft_planning = opt.fft_planning;
+  std::vector<const ForceModel*> forces;
+  if (!setup.forces.empty()) forces.push_back(&setup.forces);
+  IbIntegrator integ(grid, params, forces, opt.wisdom_path);
+
+  IbState state;
+  double initial_energy = 0.0;
+  std::optional<std::int64_t> resume_step;
+  if (opt.resume_dir) {
+    const auto file = *opt.resume_dir / "checkpoint.bin";
+    const Checkpoint c = read_checkpoint(file);
+    state = state_of(c, grid, setup.X.cols(), file);
+    const auto meta = json::parse(c.metadata, nullptr, false);
+    if (meta.is_discarded() || !meta.contains("initial_energy"))
+      throw fg::InputError(fmt::format("{}: checkpoint metadata is not valid", file.string()));
+    initial_energy = meta["initial_energy"].get<double>();
+    if (meta.value("dt", scene.time.dt) != scene.time.dt)
+      spdlog::warn("{}: the checkpoint was written with dt = {} s, the scene has {} s: the "
+                   "continuation will not match an uninterrupted run", file.string(),
+                   meta["dt"].get<double>(), scene.time.dt);
+    resume_step = state.step;
+  } else {
+    state = make_state(grid, setup.X);
+    if (scene.initial_velocity.type == InitialVelocity::taylor_green)
+      set_taylor_green(grid, scene.initial_velocity.amplitude, state.u);
+    initial_energy = integ.kinetic_energy(state) + integ.elastic_energy(state);
+  }
+  ResultsFolder folder(opt.output_dir, probe_columns(scene), resume_step, state.t);
+  Outputs outputs(scene, folder, integ);
+  BlowupGuard guard(scene.guard, !scene.loads.empty(), initial_energy);
+  const auto meta = checkpoint_metadata(scene, grid, setup.X.cols(), initial_energy).dump();
+
+  RunInfo info{&scene, &setup, opt.threads, resume_step};
+  folder.write_run_json(run_json(info, "running", RunSummary{}, times, integ.timings()));
+
+  const double dt = scene.time.dt;
+  const auto& T = scene.time;
+  const auto due = [](std::int64_t n, std::int64_t every) { return every > 0 && n % every == 0; };
+  if (!resume_step) {
+    const auto g = sample_of(state, integ, dt);
+    outputs.write(state, g, due(0, scene.snapshots.stride));
+  }
+  times.setup = seconds_since(t_start);
+
+  // ---- loop: step -> guard -> output -> checkpoint ----------------------------------------
+  RunSummary summary;
+  std::string last_checkpoint;
+  ProgressLine progress(opt.progress && !opt.quiet && stderr_is_terminal(), state.step, T.num_steps, T.end);
+  // Energies and CFL every few steps (and at every output): a blow-up grows by orders of
+  // magnitude per step, so a few steps' delay costs nothing; positions every step.
+  const std::int64_t guard_stride = std::clamp<std::int64_t>(scene.guard.window / 2, 1, 5);
+  const auto t_loop = Clock::now();
+  const std::int64_t first_step = state.step;
+  while (state.step < T.num_steps) {
+    integ.step(state, dt);
+    const std::int64_t n = state.step;
+    const bool output = due(n, T.output_stride) || n == T.num_steps;
+
+    auto t0 = Clock::now();
+    std::optional<std::string> bad = guard.check_positions(state.X);
+    GuardSample g{n, state.t};
+    if (!bad && (output || n % guard_stride == 0)) {
+      g = sample_of(state, integ, dt);
+      bad = guard.check(g);
+    }
+    times.guard += seconds_since(t0);
+    if (bad) {
+      progress.finish();
+      summary.ok = false;
+      summary.failure = blowup_message(g, *bad, setup, scene, grid, last_checkpoint);
+      break;
+    }
+
+    t0 = Clock::now();
+    if (output) outputs.write(state, g, due(n, scene.snapshots.stride));
+    times.output += seconds_since(t0);
+
+    t0 = Clock::now();
+    if (due(n, T.checkpoint_every) && n != T.num_steps) {
+      write_checkpoint(folder.checkpoint_path(), checkpoint_of(state, meta));
+      last_checkpoint = fmt::format("{} (step {})", folder.checkpoint_path().string(), n);
+    }
+    times.checkpoint += seconds_since(t0);
+
+    if (output && !opt.quiet && !stderr_is_terminal()) spdlog::info("{}", format_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic}));
+    progress.update(n, state.t);
+    if (opt.stop_after_step >= 0 && n >= opt.stop_after_step) break;
+  }
+  progress.finish();
+  times.loop = seconds_since(t_loop);
+
+  // ---- finish ------------------------------------------------------------------------------
+  const bool interrupted = summary.ok && state.step < T.num_steps;
+  if (summary.ok && !interrupted) {
+    const auto t0 = Clock::now();
+    write_checkpoint(folder.checkpoint_path(), checkpoint_of(state, meta));
+    times.checkpoint += seconds_since(t0);
+  }
+  summary.steps = state.step;
+  summary.time = state.t;
+  summary.wall_seconds = seconds_since(t_start);
+  times.total = summary.wall_seconds;
+  times.steps = state.step - first_step;
+  const char* status = !summary.ok ? "failed" : interrupted ? "interrupted" : "completed";
+  folder.write_run_json(run_json(info, status, summary, times, integ.timings()));
+  return summary;
+}
+
+}  // namespace
+
+RunSummary run_simulation(const Scene& scene, const RunOptions& options) {
+  switch (scene.mode) {
+    case RunMode::dynamic: return run_dynamic(scene, options);
+    case RunMode::statics: return run_static(scene, options);
+    case RunMode::static_ib: break;
+  }
+  throw fg::InputError(fmt::format(
+      "{}: mode: \"static-ib\" (quasi-static IB with fluid) is not implemented yet; use "
+      "\"static\" (structure only) or \"dynamic\" with a ramped load",
+      scene.file.string()));
+}
+
+}  // namespace ib

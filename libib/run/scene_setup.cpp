@@ -1,0 +1,70 @@
+#include "run/scene_setup.hpp"
+
+#include "forces/network_forces.hpp"
+#include "network/input_error.hpp"
+#include "network/network_io.hpp"
+
+#include <fmt/format.h>
+
+namespace ib {
+
+void place_network(fg::Network& net, const StructureSpec& spec) {
+  net.points = (spec.rotation * net.points).colwise() + spec.translate;
+  for (auto& t : net.tethers) t.anchor = spec.rotation * t.anchor + spec.translate;
+}
+
+SceneSetup setup_scene(const Scene& scene) {
+  SceneSetup s;
+  fg::Index offset = 0;
+  for (const auto& spec : scene.structures) {
+    PlacedStructure p{spec.network, fg::read_network(spec.network), offset};
+    place_network(p.net, spec);
+    offset += p.net.num_points();
+    s.structures.push_back(std::move(p));
+  }
+  s.X.resize(3, offset);
+  for (const auto& p : s.structures) s.X.middleCols(p.offset, p.net.num_points()) = p.net.points;
+
+  // The networks are placed already, so the builders only shift indices.
+  for (const auto& p : s.structures) {
+    const Placement at{p.offset, Eigen::Vector3d::Zero()};
+    s.forces.add(make_springs(p.net, at));
+    s.forces.add(make_tethers(p.net, at));
+    const auto name = p.file.filename().string();
+    for (std::size_t k = 0; k < p.net.segments.size(); ++k) {
+      const auto& g = p.net.segments[k];
+      if (g.stiffness > s.stiffest.stiffness)
+        s.stiffest = {fmt::format("segment {} (points {}-{}) of {}", k, g.i, g.j, name), g.stiffness};
+    }
+    for (std::size_t k = 0; k < p.net.tethers.size(); ++k) {
+      const auto& t = p.net.tethers[k];
+      if (t.stiffness > s.stiffest.stiffness)
+        s.stiffest = {fmt::format("tether {} (point {}) of {}", k, t.point, name), t.stiffness};
+    }
+  }
+
+  // A load applies to the named region in every network that has it.
+  for (std::size_t l = 0; l < scene.loads.size(); ++l) {
+    const auto& load = scene.loads[l];
+    const PressureRamp ramp{load.value, load.ramp, load.ramp_shape};
+    bool found = false;
+    for (const auto& p : s.structures) {
+      const bool has = std::any_of(p.net.regions.begin(), p.net.regions.end(),
+                                   [&](const fg::Region& r) { return r.name == load.region; });
+      if (!has) continue;
+      found = true;
+      s.forces.add(make_pressure_load(p.net, load.region, ramp, load.side, load.distribution,
+                                      Placement{p.offset, Eigen::Vector3d::Zero()}));
+    }
+    if (!found) {
+      std::vector<std::string> names;
+      for (const auto& p : s.structures)
+        for (const auto& r : p.net.regions) names.push_back(r.name);
+      throw fg::InputError(fmt::format("{}: loads[{}].region: no network has a region \"{}\" (regions: {})",
+                                       scene.file.string(), l, load.region, fmt::join(names, ", ")));
+    }
+  }
+  return s;
+}
+
+}  // namespace ib

@@ -1,0 +1,44 @@
+#pragma once
+// Setting a scene up: its networks read and placed (X' = R X + t, anchors too), their
+// points concatenated in scene order, and the force models the scene needs (springs,
+// tethers, pressure loads) summed into one ForceSum. Models a scene does not use are
+// never built.
+
+#include "forces/force_sum.hpp"
+#include "network/network.hpp"
+#include "scene/scene.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace ib {
+
+struct PlacedStructure {
+  std::filesystem::path file;
+  fg::Network net;         // placed: points and tether anchors in box coordinates
+  fg::Index offset = 0;    // index of its first point in the scene's point array
+};
+
+// The stiffest spring of the scene (segments and tethers), for the blow-up message.
+struct StiffestSpring {
+  std::string what;        // e.g. "segment 12 (points 40-41) of sphere.json"
+  double stiffness = 0.0;  // [N/m]
+};
+
+struct SceneSetup {
+  std::vector<PlacedStructure> structures;
+  Eigen::Matrix3Xd X;  // all points, 3 x #points [m]
+  ForceSum forces;
+  StiffestSpring stiffest;
+};
+
+// Reads the networks (fg::read_network) and builds the force models. Throws
+// fg::InputError (naming the scene file and key) for a load on a region no network has.
+SceneSetup setup_scene(const Scene& scene);
+
+// The rigid placement of one structure applied to a network (points and tether anchors).
+void place_network(fg::Network& net, const StructureSpec& spec);
+
+}  // namespace ib

@@ -1,0 +1,334 @@
+#include "scene/scene.hpp"
+
+#include "scene/json_reader.hpp"
+
+#include "network/input_error.hpp"
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <set>
+
+namespace ib {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double huge = 1.0e300;
+
+// Names of the enums in the file, in the enums' order.
+const std::vector<std::string> mode_names = {"dynamic", "static", "static-ib"};
+const std::vector<std::string> kernel_names = {"ib4", "ib3", "ib6", "bspline4"};  // KernelType's order
+const std::vector<std::string> probe_names = {"pressure", "velocity"};
+const std::vector<std::string> initial_names = {"zero", "taylor-green"};
+const std::vector<std::string> ramp_names = {"linear", "smooth"};
+const std::vector<std::string> side_names = {"along-normal", "against-normal"};
+const std::vector<std::string> distribution_names = {"even", "centre"};
+
+template <class E>
+E enum_choice(JsonReader& r, const std::string& key, const std::vector<std::string>& names, E fallback) {
+  return static_cast<E>(r.choice(key, names, static_cast<std::size_t>(fallback)));
+}
+
+// n = a / b, checked to be a whole number (to round-off).
+std::int64_t whole_ratio(JsonReader& r, const std::string& key, double a, double b,
+                         const std::string& what) {
+  const double q = a / b;
+  const double n = std::round(q);
+  if (n < 1.0 || std::abs(q - n) > 1.0e-9 * n + 1.0e-6)
+    r.fail(key, fmt::format("{} = {} is not a whole multiple of {} ({} / {} = {})", key, a, what,
+                            a, b, q));
+  return static_cast<std::int64_t>(n);
+}
+
+Eigen::Matrix3d rotation_of(StructureSpec& s, JsonReader& r) {
+  if (r.has("axis")) {
+    s.rotate_kind = "axis-angle";
+    const Eigen::Vector3d axis = r.vec3("axis");
+    if (axis.norm() == 0.0) r.fail("axis", "the rotation axis must not be zero");
+    s.rotate_axis = axis.normalized();
+    s.rotate_angle_deg = r.number("angle_deg", -360.0, 360.0);
+    r.finish();
+    return Eigen::AngleAxisd(s.rotate_angle_deg * std::numbers::pi / 180.0, s.rotate_axis)
+        .toRotationMatrix();
+  }
+  if (r.has("euler_deg")) {
+    s.rotate_kind = "euler";
+    s.euler_deg = r.vec3("euler_deg");
+    r.finish();
+    const Eigen::Vector3d a = s.euler_deg * std::numbers::pi / 180.0;
+    // Intrinsic z-y'-x'': R = Rz(a0) Ry(a1) Rx(a2).
+    return (Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
+  }
+  r.fail("", "expected {\"axis\": [x, y, z], \"angle_deg\": a} or {\"euler_deg\": [z, y, x]}");
+}
+
+StructureSpec parse_structure(JsonReader r, const fs::path& base) {
+  StructureSpec s;
+  const auto name = r.string("network");
+  if (name.empty()) r.fail("network", "the network file name is empty");
+  s.network = fs::path(name).is_absolute() ? fs::path(name) : base / name;
+  s.network = s.network.lexically_normal();
+  if (!fs::is_regular_file(s.network))
+    r.fail("network", fmt::format("network file \"{}\" not found (looked for {})", name,
+                                  s.network.string()));
+  s.translate = r.vec3("translate", Eigen::Vector3d::Zero());
+  if (auto rot = r.object("rotate")) s.rotation = rotation_of(s, *rot);
+  r.finish();
+  return s;
+}
+
+FluidSpec parse_fluid(JsonReader r) {
+  FluidSpec f;
+  f.density = r.number("density", f.density, 1.0e-6, 1.0e6);
+  f.viscosity = r.number("viscosity", f.viscosity, 1.0e-12, 1.0e6);
+  f.box = r.vec3("box", f.box);
+  for (int d = 0; d < 3; ++d)
+    if (!(f.box[d] > 0.0)) r.fail(element_path("box", d), fmt::format("expected a length > 0 m, got {}", f.box[d]));
+  if (const auto* g = r.array("grid")) {
+    if (g->size() != 3) r.fail("grid", fmt::format("expected 3 cell counts, got {}", g->dump()));
+    for (std::size_t d = 0; d < 3; ++d) {
+      const auto& e = (*g)[d];
+      const auto key = element_path("grid", d);
+      const bool integral = e.is_number_integer() ||
+                            (e.is_number_float() && std::floor(e.get<double>()) == e.get<double>());
+      const double n = e.is_number() ? e.get<double>() : 0.0;
+      if (!integral || n < 4 || n > 4096)
+        r.fail(key, fmt::format("expected an integer number of grid cells in [4, 4096], got {}", e.dump()));
+      f.grid[d] = static_cast<int>(n);
+    }
+  }
+  f.convection = r.boolean("convection", f.convection);
+  r.finish();
+  return f;
+}
+
+TimeSpec parse_time(JsonReader r) {
+  TimeSpec t;
+  t.dt = r.number("dt", 1.0e-12, 1.0e3);
+  t.end = r.number("end", 0.0, huge);
+  t.num_steps = t.end == 0.0 ? 0 : whole_ratio(r, "end", t.end, t.dt, "dt");
+  // Default: about 100 outputs.
+  const auto default_stride = std::max<std::int64_t>(1, t.num_steps / 100);
+  t.output_every = r.number("output_every", static_cast<double>(default_stride) * t.dt, 1.0e-12, huge);
+  t.output_stride = whole_ratio(r, "output_every", t.output_every, t.dt, "dt");
+  t.checkpoint_every = r.integer("checkpoint_every", 0, 0, std::int64_t{1} << 40);
+  r.finish();
+  return t;
+}
+
+ProbeSpec parse_probe(JsonReader r, const FluidSpec& fluid) {
+  ProbeSpec p;
+  p.name = r.string("name");
+  if (p.name.empty() || p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") != std::string::npos)
+    r.fail("name", fmt::format("\"{}\" is not a valid column name (letters, digits, _ . - only)", p.name));
+  p.type = enum_choice(r, "type", probe_names, ProbeType::pressure);
+  p.at = r.vec3("at");
+  for (int d = 0; d < 3; ++d)
+    if (p.at[d] < 0.0 || p.at[d] > fluid.box[d])
+      r.fail(element_path("at", d), fmt::format("{} m lies outside the box [0, {}] m", p.at[d], fluid.box[d]));
+  r.finish();
+  return p;
+}
+
+InitialVelocitySpec parse_initial(JsonReader r) {
+  InitialVelocitySpec v;
+  v.type = enum_choice(r, "type", initial_names, InitialVelocity::zero);
+  if (v.type == InitialVelocity::taylor_green) v.amplitude = r.number("amplitude", -huge, huge);
+  r.finish();
+  return v;
+}
+
+SnapshotSpec parse_snapshots(JsonReader r, const TimeSpec& time) {
+  SnapshotSpec s;
+  s.every = r.number("every", 0.0, huge);
+  if (s.every > 0.0) {
+    const auto per_output = whole_ratio(r, "every", s.every, time.output_every, "time.output_every");
+    s.stride = per_output * time.output_stride;
+  }
+  if (const auto* fields = r.array("fields")) {
+    s.velocity = s.pressure = false;
+    for (std::size_t i = 0; i < fields->size(); ++i) {
+      const auto& f = (*fields)[i];
+      if (f == "velocity") s.velocity = true;
+      else if (f == "pressure") s.pressure = true;
+      else r.fail(element_path("fields", i), fmt::format("expected \"velocity\" or \"pressure\", got {}", f.dump()));
+    }
+  }
+  r.finish();
+  return s;
+}
+
+LoadSpec parse_load(JsonReader r) {
+  LoadSpec l;
+  if (r.string("type") != "pressure") r.fail("type", "expected \"pressure\" (the only load type)");
+  l.region = r.string("region");
+  l.value = r.number("value", -1.0e9, 1.0e9);
+  l.ramp = r.number("ramp", 0.0, 0.0, huge);
+  l.ramp_shape = enum_choice(r, "ramp_shape", ramp_names, RampShape::linear);
+  l.side = enum_choice(r, "side", side_names, PressureSide::along_normal);
+  l.distribution = enum_choice(r, "distribution", distribution_names, PressureSplit::even);
+  r.finish();
+  return l;
+}
+
+GuardSpec parse_guard(JsonReader r) {
+  GuardSpec g;
+  g.max_cfl = r.number("max_cfl", g.max_cfl, 1.0e-6, 1.0e3);
+  g.energy_growth = r.number("energy_growth", g.energy_growth, 1.0 + 1.0e-9, 1.0e300);
+  g.window = r.integer("window", g.window, 1, 1000000);
+  g.energy_bound = r.number("energy_bound", g.energy_bound, 1.0 + 1.0e-9, 1.0e300);
+  r.finish();
+  return g;
+}
+
+StaticSpec parse_static(JsonReader r) {
+  StaticSpec s;
+  s.tolerance = r.number("tolerance", s.tolerance, 1.0e-15, 1.0);
+  s.max_iterations = static_cast<int>(r.integer("max_iterations", s.max_iterations, 1, 100000));
+  s.load_steps = static_cast<int>(r.integer("load_steps", s.load_steps, 1, 100000));
+  r.finish();
+  return s;
+}
+
+template <class Parse>
+void for_each_element(JsonReader& r, const std::string& key, Parse&& parse) {
+  const auto* a = r.array(key);
+  if (!a) return;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const auto path = element_path(r.key_path(key), i);
+    parse(JsonReader((*a)[i], r.file(), path));
+  }
+}
+
+json vec_json(const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); }
+
+}  // namespace
+
+const char* to_string(RunMode m) { return mode_names[static_cast<std::size_t>(m)].c_str(); }
+const char* kernel_name(KernelType k) { return kernel_names[static_cast<std::size_t>(k)].c_str(); }
+const char* to_string(ProbeType t) { return probe_names[static_cast<std::size_t>(t)].c_str(); }
+const char* to_string(InitialVelocity v) { return initial_names[static_cast<std::size_t>(v)].c_str(); }
+const char* to_string(RampShape r) { return ramp_names[static_cast<std::size_t>(r)].c_str(); }
+const char* to_string(PressureSide s) { return side_names[static_cast<std::size_t>(s)].c_str(); }
+const char* to_string(PressureSplit d) { return distribution_names[static_cast<std::size_t>(d)].c_str(); }
+
+Scene parse_scene(const json& j, const fs::path& file) {
+  Scene scene;
+  scene.file = file;
+  const fs::path base = file.parent_path();
+  JsonReader r(j, file, "");
+
+  scene.description = r.string("description", "");
+  scene.mode = enum_choice(r, "mode", mode_names, RunMode::dynamic);
+  for_each_element(r, "structures", [&](JsonReader e) {
+    scene.structures.push_back(parse_structure(std::move(e), base));
+  });
+  if (scene.mode != RunMode::dynamic && scene.structures.empty())
+    r.fail("structures", fmt::format("mode \"{}\" needs at least one structure", to_string(scene.mode)));
+
+  if (auto f = r.object("fluid")) scene.fluid = parse_fluid(std::move(*f));
+  else if (scene.needs_fluid()) r.fail("fluid", "required object is missing");
+
+  if (auto t = r.object("time")) scene.time = parse_time(std::move(*t));
+  else if (scene.needs_fluid()) r.fail("time", "required object is missing");
+
+  scene.kernel = enum_choice(r, "kernel", kernel_names, KernelType::ib4);
+  const int support = scene.kernel == KernelType::ib3 ? 3 : scene.kernel == KernelType::ib6 ? 6 : 4;
+  for (std::size_t d = 0; d < 3; ++d)
+    if (scene.needs_fluid() && scene.fluid.grid[d] < support)
+      throw fg::InputError(fmt::format("{}: fluid.grid[{}]: {} cells are fewer than the {}-point kernel's support",
+                                       file.string(), d, scene.fluid.grid[d], support));
+
+  std::set<std::string> probe_names_seen;
+  for_each_element(r, "probes", [&](JsonReader e) {
+    const auto path = e.key_path("name");
+    auto p = parse_probe(std::move(e), scene.fluid);
+    if (!probe_names_seen.insert(p.name).second)
+      throw fg::InputError(fmt::format("{}: {}: probe name \"{}\" is used twice", file.string(), path, p.name));
+    scene.probes.push_back(std::move(p));
+  });
+
+  if (auto v = r.object("initial_velocity")) scene.initial_velocity = parse_initial(std::move(*v));
+  if (auto s = r.object("snapshots")) scene.snapshots = parse_snapshots(std::move(*s), scene.time);
+  for_each_element(r, "loads", [&](JsonReader e) { scene.loads.push_back(parse_load(std::move(e))); });
+  if (auto g = r.object("guard")) scene.guard = parse_guard(std::move(*g));
+  if (auto s = r.object("static")) scene.statics = parse_static(std::move(*s));
+  r.finish();
+  return scene;
+}
+
+Scene read_scene(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw fg::InputError(fmt::format("{}: cannot open scene file", file.string()));
+  json j;
+  try {
+    j = json::parse(in, nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::parse_error& e) {
+    throw fg::InputError(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+  }
+  return parse_scene(j, file);
+}
+
+json scene_to_json(const Scene& s) {
+  json j;
+  j["description"] = s.description;
+  j["mode"] = to_string(s.mode);
+  j["structures"] = json::array();
+  for (const auto& st : s.structures) {
+    json e = {{"network", fs::absolute(st.network).lexically_normal().string()},
+              {"translate", vec_json(st.translate)}};
+    if (st.rotate_kind == "axis-angle")
+      e["rotate"] = {{"axis", vec_json(st.rotate_axis)}, {"angle_deg", st.rotate_angle_deg}};
+    else if (st.rotate_kind == "euler")
+      e["rotate"] = {{"euler_deg", vec_json(st.euler_deg)}};
+    j["structures"].push_back(std::move(e));
+  }
+  j["fluid"] = {{"density", s.fluid.density},
+                {"viscosity", s.fluid.viscosity},
+                {"box", vec_json(s.fluid.box)},
+                {"grid", s.fluid.grid},
+                {"convection", s.fluid.convection}};
+  j["time"] = {{"dt", s.time.dt},
+               {"end", s.time.end},
+               {"output_every", s.time.output_every},
+               {"checkpoint_every", s.time.checkpoint_every}};
+  j["kernel"] = kernel_name(s.kernel);
+  j["probes"] = json::array();
+  for (const auto& p : s.probes)
+    j["probes"].push_back({{"name", p.name}, {"type", to_string(p.type)}, {"at", vec_json(p.at)}});
+  j["initial_velocity"] = {{"type", to_string(s.initial_velocity.type)}};
+  if (s.initial_velocity.type == InitialVelocity::taylor_green)
+    j["initial_velocity"]["amplitude"] = s.initial_velocity.amplitude;
+  json fields = json::array();
+  if (s.snapshots.velocity) fields.push_back("velocity");
+  if (s.snapshots.pressure) fields.push_back("pressure");
+  j["snapshots"] = {{"every", s.snapshots.every}, {"fields", fields}};
+  j["loads"] = json::array();
+  for (const auto& l : s.loads)
+    j["loads"].push_back({{"type", "pressure"},
+                          {"region", l.region},
+                          {"value", l.value},
+                          {"ramp", l.ramp},
+                          {"ramp_shape", to_string(l.ramp_shape)},
+                          {"side", to_string(l.side)},
+                          {"distribution", to_string(l.distribution)}});
+  j["guard"] = {{"max_cfl", s.guard.max_cfl},
+                {"energy_growth", s.guard.energy_growth},
+                {"window", s.guard.window},
+                {"energy_bound", s.guard.energy_bound}};
+  j["static"] = {{"tolerance", s.statics.tolerance},
+                 {"max_iterations", s.statics.max_iterations},
+                 {"load_steps", s.statics.load_steps}};
+  return j;
+}
+
+}  // namespace ib

@@ -1,0 +1,152 @@
+#pragma once
+// The scene file of ibsolve (docs/scene-format.md): which networks, in which fluid box, on
+// which grid, for how long, with which loads, probes and outputs. Parsed once into these
+// plain structs by read_scene(): defaults filled in, ranges checked, strings turned into
+// enums, unknown keys rejected, relative paths resolved against the scene file's folder.
+// SI units throughout (m, s, kg/m^3, Pa s, Pa).
+
+#include <Eigen/Core>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "forces/pressure_load.hpp"  // RampShape, PressureSide, PressureSplit
+#include "kernels/kernel_type.hpp"   // KernelType
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ib {
+
+enum class RunMode {
+  dynamic,    // fibres in fluid, explicit IB time stepping (Sections 2.1, 2.5)
+  statics,    // "static": the structure alone, no fluid (Newton equilibrium, issue 7)
+  static_ib,  // "static-ib": the paper's quasi-static IB analysis (not implemented yet)
+};
+
+enum class ProbeType { pressure, velocity };
+
+enum class InitialVelocity { zero, taylor_green };  // "zero", "taylor-green"
+
+// A rigid placement of a network: X' = R X + translate (rotation about the origin of the
+// network's coordinates, then the translation).
+struct StructureSpec {
+  std::filesystem::path network;  // resolved path of the network file
+  Eigen::Vector3d translate = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  // How the rotation was given, echoed as given: "none", "axis-angle" or "euler".
+  std::string rotate_kind = "none";
+  Eigen::Vector3d rotate_axis = Eigen::Vector3d::UnitZ();  // axis-angle: unit axis
+  double rotate_angle_deg = 0.0;                           // axis-angle: angle [deg]
+  Eigen::Vector3d euler_deg = Eigen::Vector3d::Zero();     // euler: intrinsic z-y'-x'' [deg]
+};
+
+struct FluidSpec {
+  double density = 1000.0;     // rho [kg/m^3]
+  double viscosity = 1.0e-3;   // mu [Pa s]
+  Eigen::Vector3d box = Eigen::Vector3d::Constant(0.04);  // [Lx, Ly, Lz] [m], periodic
+  std::array<int, 3> grid = {32, 32, 32};                  // cells per direction
+  bool convection = true;  // false: Stokes (the convective term is not computed)
+};
+
+struct TimeSpec {
+  double dt = 1.0e-5;             // [s]
+  double end = 0.01;              // [s]
+  double output_every = 0.001;    // [s], a multiple of dt
+  std::int64_t checkpoint_every = 0;  // steps between checkpoints; 0: only at the end
+
+  // Derived at parse time (the ratios are checked to be integers).
+  std::int64_t num_steps = 0;     // end / dt
+  std::int64_t output_stride = 0; // output_every / dt
+};
+
+struct ProbeSpec {
+  std::string name;  // a CSV column name (for velocity probes: name_u, name_v, name_w)
+  ProbeType type = ProbeType::pressure;
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();  // [m], inside the box
+};
+
+struct InitialVelocitySpec {
+  InitialVelocity type = InitialVelocity::zero;
+  // Taylor-Green: u = A sin(kx x) cos(ky y), v = -A (kx/ky) cos(kx x) sin(ky y), w = 0,
+  // kx = 2 pi / Lx, ky = 2 pi / Ly (divergence-free on the periodic box).
+  double amplitude = 0.0;  // A [m/s]
+};
+
+struct SnapshotSpec {
+  double every = 0.0;  // [s], a multiple of output_every; 0: no snapshots
+  bool velocity = true;
+  bool pressure = true;
+  std::int64_t stride = 0;  // derived: every / dt (0 when off)
+};
+
+struct LoadSpec {
+  std::string region;  // region name in the networks
+  double value = 0.0;  // final pressure [Pa]
+  double ramp = 0.0;   // time to reach `value` [s]; 0 applies it at once
+  RampShape ramp_shape = RampShape::linear;         // "linear" | "smooth": (1 - cos(pi t/T))/2
+  PressureSide side = PressureSide::along_normal;   // "along-normal" | "against-normal" (n_E of Eqs. 7-8)
+  PressureSplit distribution = PressureSplit::even; // "even" (five points, the paper) | "centre"
+};
+
+// Stops the run when the state stops being physical (docs/scene-format.md, "guard").
+struct GuardSpec {
+  double max_cfl = 1.0;  // stop when max |u| dt / h exceeds this
+  // Stop when the total (kinetic + elastic) energy grows by more than `energy_growth` over
+  // `window` steps (checked from step 4 window on, so that a load ramp's polynomial growth
+  // from zero is not mistaken for an instability) ...
+  double energy_growth = 100.0;
+  std::int64_t window = 10;
+  // ... or, in a scene without loads (no external power, so the energy can only decay),
+  // when it exceeds `energy_bound` times its initial value.
+  double energy_bound = 10.0;
+};
+
+// Options of the structure-only static solver (mode "static").
+struct StaticSpec {
+  double tolerance = 1.0e-8;   // relative residual |F| / |F_ref|
+  int max_iterations = 200;    // Newton iterations per load step
+  int load_steps = 10;         // pressure applied in this many equal increments
+};
+
+struct Scene {
+  std::filesystem::path file;  // the scene file (for messages)
+  std::string description;     // free text, echoed
+  RunMode mode = RunMode::dynamic;
+  std::vector<StructureSpec> structures;
+  FluidSpec fluid;
+  TimeSpec time;
+  KernelType kernel = KernelType::ib4;
+  std::vector<ProbeSpec> probes;
+  InitialVelocitySpec initial_velocity;
+  SnapshotSpec snapshots;
+  std::vector<LoadSpec> loads;
+  GuardSpec guard;
+  StaticSpec statics;
+
+  bool needs_fluid() const { return mode != RunMode::statics; }
+};
+
+// Reads and validates a scene file. Throws fg::InputError naming the file and the key path,
+// e.g. "sphere.json: fluid.grid[1]: expected an integer in [4, 4096], got -3".
+Scene read_scene(const std::filesystem::path& file);
+
+// The same from parsed JSON; relative paths resolve against `file`'s folder.
+Scene parse_scene(const nlohmann::json& j, const std::filesystem::path& file);
+
+// The resolved scene, every default filled in (echoed into run.json). parse_scene of it
+// gives back the same Scene.
+nlohmann::json scene_to_json(const Scene& scene);
+
+const char* to_string(RunMode m);
+const char* kernel_name(KernelType k);
+const char* to_string(ProbeType t);
+const char* to_string(InitialVelocity v);
+const char* to_string(RampShape r);
+const char* to_string(PressureSide s);
+const char* to_string(PressureSplit d);
+
+}  // namespace ib

@@ -1,0 +1,66 @@
+#pragma once
+// Structure-only static equilibrium (issue 7, scene mode "static"): find X with
+//   F(X, t_end) = 0,   F = the sum of springs, tethers, follower pressure and contact,
+// without fluid. Newton's method on the analytic tangent K = -dF/dX (non-symmetric with a
+// follower load), globalised three ways:
+//  - load stepping along the pseudo time t of the load ramps (the ramps define the load
+//    path; loads are full at t_end), the step halved on failure and grown after easy steps;
+//  - a backtracking line search on the residual norm ||F||;
+//  - an adaptive shift K + mu S, S a graph Laplacian with the weights of K's couplings (an
+//    isotropic pre-tension added to every spring), zero near equilibrium and raised when a
+//    step fails: it removes the zero-stiffness mechanism of a flat membrane at rest length
+//    and of edge midpoints whose fibre family is slack (DESIGN.md) and keeps the steps
+//    smooth, where a shift mu I would move each point alone;
+// and where Newton still fails at the smallest load step, dynamic relaxation (kinetic
+// damping) at that load, after which Newton resumes.
+//
+// Convergence: ||F||_2 <= tolerance * f_ref + force_tolerance, with f_ref the largest
+// ||F_m||_2 over the force models at the current state (the size of the forces in balance).
+
+#include "forces/force_sum.hpp"
+#include "statics/linear_solve.hpp"
+
+#include <string>
+#include <vector>
+
+namespace ib {
+
+struct StaticOptions {
+  double t_end = 1.0;              // pseudo time at which every load is at its final value [s]
+  double first_step = 0.1;         // first load step, as a fraction of t_end
+  double min_step = 1e-4;          // smallest load step (fraction) before dynamic relaxation
+  double max_step = 0.5;           // largest load step (fraction)
+  int max_newton_iterations = 30;  // per load step
+  double tolerance = 1e-9;         // relative residual
+  double force_tolerance = 0.0;    // absolute residual [N], added to the relative one
+  double shift = 0.0;              // smallest shift mu (0: pure Newton near equilibrium)
+  LinearSolver linear_solver = LinearSolver::sparse_lu;
+  bool dynamic_relaxation = true;  // fall back to it where Newton fails
+  int max_relaxation_iterations = 20000;  // per fallback
+};
+
+struct LoadStepLog {
+  double t = 0.0;          // load time reached (or tried) [s]
+  double step = 0.0;       // its increment [s]
+  int iterations = 0;      // Newton iterations (or relaxation iterations)
+  double residual = 0.0;   // ||F||_2 at the end [N]
+  bool converged = false;
+  std::string method;      // "newton", "relaxation" or "newton after relaxation"
+};
+
+struct StaticResult {
+  Eigen::Matrix3Xd X;         // equilibrium positions (or the last converged ones) [m]
+  double load_factor = 0.0;   // t reached / t_end
+  int iterations = 0;         // Newton iterations over all load steps
+  int relaxation_iterations = 0;
+  double residual = 0.0;      // ||F||_2 at X, at the load reached [N]
+  bool converged = false;     // the full load was reached in equilibrium
+  std::vector<LoadStepLog> log;
+};
+
+// Solves from the initial positions X0 (3 x #points [m]). With no analytic tangent from some
+// model, relaxation alone is used.
+StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0,
+                          const StaticOptions& options = {});
+
+}  // namespace ib

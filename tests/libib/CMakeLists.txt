@@ -1,0 +1,32 @@
+# ---- forces and statics (ib::forces, ib::statics) ----
+add_library(ib_test_quad_net STATIC forces/quad_net.cpp)
+target_include_directories(ib_test_quad_net PUBLIC forces)
+target_link_libraries(ib_test_quad_net PUBLIC fg::network PRIVATE ib_warnings)
+ib_add_test(NAME test_spring_forces SOURCES forces/test_spring_forces.cpp LIBS ib::forces ib_test_quad_net)
+ib_add_test(NAME test_tether_forces SOURCES forces/test_tether_forces.cpp LIBS ib::forces ib_test_quad_net)
+ib_add_test(NAME test_pressure_load SOURCES forces/test_pressure_load.cpp LIBS ib::forces ib_test_quad_net)
+ib_add_test(NAME test_force_sum SOURCES forces/test_force_sum.cpp LIBS ib::forces ib_test_quad_net)
+ib_add_test(NAME test_contact_penalty SOURCES forces/test_contact_penalty.cpp LIBS ib::forces ib_test_quad_net)
+add_library(ib_test_membrane_reference STATIC statics/membrane_reference.cpp)
+target_include_directories(ib_test_membrane_reference PUBLIC statics)
+target_link_libraries(ib_test_membrane_reference PRIVATE ib_warnings)
+ib_add_test(NAME test_membrane_reference SOURCES statics/test_membrane_reference.cpp LIBS ib_test_membrane_reference)
+add_library(ib_test_membrane_cases STATIC statics/membrane_cases.cpp)
+target_link_libraries(ib_test_membrane_cases PUBLIC ib::forces ib_test_quad_net PRIVATE ib_warnings)
+target_include_directories(ib_test_membrane_cases PUBLIC statics)
+ib_add_test(NAME test_static_solver SOURCES statics/test_static_solver.cpp
+            LIBS ib::statics ib_test_membrane_cases ib_test_membrane_reference)
+
+# ---- scene, output, driver (ib::run; issue 4) ----
+ib_add_test(NAME test_scene SOURCES scene/test_scene.cpp LIBS ib::run)
+ib_add_test(NAME test_checkpoint_io SOURCES output/test_checkpoint_io.cpp LIBS ib::run)
+ib_add_test(NAME test_results_folder SOURCES output/test_results_folder.cpp LIBS ib::run)
+ib_add_test(NAME test_vti_writer SOURCES output/test_vti_writer.cpp LIBS ib::run VTK::IOXML)
+# end scene, output, driver
+
+# ---- core numerics (ib::core): grid, kernels, coupling, fluid, integrators ----
+ib_add_test(NAME test_grid SOURCES grid/test_grid.cpp LIBS ib::core)
+ib_add_test(NAME test_delta_kernels SOURCES kernels/test_delta_kernels.cpp LIBS ib::core fmt::fmt)
+ib_add_test(NAME test_spread_interpolate SOURCES coupling/test_spread_interpolate.cpp LIBS ib::core fmt::fmt)
+ib_add_test(NAME test_navier_stokes_fft SOURCES fluid/test_navier_stokes_fft.cpp LIBS ib::core fmt::fmt)
+ib_add_test(NAME test_taylor_green SOURCES fluid/test_taylor_green.cpp LIBS ib::core fmt::fmt)

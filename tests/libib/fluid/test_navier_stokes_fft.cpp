@@ -1,0 +1,147 @@
+// The FFT fluid solver on its own: FFT round trip, projection (checked with an independent
+// finite-difference divergence), energy neutrality of the skew-symmetric convection.
+
+#include "fluid/navier_stokes_fft.hpp"
+#include "fluid/taylor_green.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace ib {
+namespace {
+
+const Grid grid({1.0, 0.8, 0.6}, {24, 20, 16});
+
+VectorField random_field(const Grid& g, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  VectorField f(g);
+  for (int d = 0; d < 3; ++d)
+    for (Index c = 0; c < g.size(); ++c) f[d][c] = u(rng);
+  return f;
+}
+
+// Central-difference divergence written out node by node (independent of the solver).
+ScalarField fd_divergence(const Grid& g, const VectorField& u) {
+  ScalarField div(g);
+  const auto [nx, ny, nz] = g.n;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        div(i, j, k) = (u[0]((i + 1) % nx, j, k) - u[0]((i + nx - 1) % nx, j, k)) / (2 * g.h(0)) +
+                       (u[1](i, (j + 1) % ny, k) - u[1](i, (j + ny - 1) % ny, k)) / (2 * g.h(1)) +
+                       (u[2](i, j, (k + 1) % nz) - u[2](i, j, (k + nz - 1) % nz)) / (2 * g.h(2));
+  return div;
+}
+
+double max_abs(const ScalarField& f) {
+  double m = 0.0;
+  for (Index c = 0; c < f.size(); ++c) m = std::max(m, std::abs(f[c]));
+  return m;
+}
+
+double max_diff(const VectorField& a, const VectorField& b) {
+  double m = 0.0;
+  for (int d = 0; d < 3; ++d)
+    for (Index c = 0; c < a.size(); ++c) m = std::max(m, std::abs(a[d][c] - b[d][c]));
+  return m;
+}
+
+TEST(PeriodicFft, RoundTripIsTheIdentity) {
+  ThreadPool pool(2);
+  PeriodicFft fft(grid, pool, FftPlanning::estimate);
+  const VectorField u = random_field(grid, 1);
+  std::array<ComplexField, 3> spec{fft.make_spectral(), fft.make_spectral(), fft.make_spectral()};
+  VectorField back(grid);
+  fft.forward(u, spec);
+  fft.inverse(spec, back);
+  const double err = max_diff(u, back);
+  fmt::print("FFT round trip on 24x20x16: max error {:.1e}\n", err);
+  EXPECT_LT(err, 1e-14);
+  EXPECT_GT(fft.seconds(), 0.0);
+}
+
+TEST(NavierStokesFft, ProjectionIsDivergenceFreeIdempotentAndRemovesGradients) {
+  ThreadPool pool(1);
+  NavierStokesFft ns(grid, {}, pool, FftPlanning::estimate);
+  VectorField u = random_field(grid, 2);
+  const double div_before = max_abs(fd_divergence(grid, u));
+  ns.project(u);
+  const double div_after = max_abs(fd_divergence(grid, u));
+  VectorField again = u;
+  ns.project(again);
+  const double idem = max_diff(u, again);
+  // A discrete gradient G phi (central differences) is removed entirely.
+  ScalarField phi(grid);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  for (Index c = 0; c < grid.size(); ++c) phi[c] = r(rng);
+  VectorField grad(grid);
+  const auto [nx, ny, nz] = grid.n;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        grad[0](i, j, k) = (phi((i + 1) % nx, j, k) - phi((i + nx - 1) % nx, j, k)) / (2 * grid.h(0));
+        grad[1](i, j, k) = (phi(i, (j + 1) % ny, k) - phi(i, (j + ny - 1) % ny, k)) / (2 * grid.h(1));
+        grad[2](i, j, k) = (phi(i, j, (k + 1) % nz) - phi(i, j, (k + nz - 1) % nz)) / (2 * grid.h(2));
+      }
+  VectorField shifted = u;
+  for (int d = 0; d < 3; ++d)
+    for (Index c = 0; c < grid.size(); ++c) shifted[d][c] += grad[d][c];
+  ns.project(shifted);
+  const double grad_left = max_diff(shifted, u);
+  fmt::print("projection: max |D u| before {:.2e}, after {:.2e}; |P P u - P u| {:.1e}; |P (u + G phi) - P u| {:.1e}\n",
+             div_before, div_after, idem, grad_left);
+  EXPECT_LT(div_after, 1e-12 * div_before);
+  EXPECT_LT(idem, 1e-14);
+  EXPECT_LT(grad_left, 1e-12);
+}
+
+TEST(NavierStokesFft, AdvanceKeepsTheMeanFlowAndIsDivergenceFree) {
+  ThreadPool pool(1);
+  NavierStokesFft ns(grid, {1000.0, 1e-3, true}, pool, FftPlanning::estimate);
+  VectorField u = random_field(grid, 4), g = random_field(grid, 5), next;
+  ns.project(u);
+  double mean_u[3] = {0, 0, 0}, mean_g[3] = {0, 0, 0}, mean_next[3] = {0, 0, 0};
+  const double dt = 1e-3;
+  ns.advance(u, g, dt, next);
+  for (int d = 0; d < 3; ++d)
+    for (Index c = 0; c < grid.size(); ++c) {
+      mean_u[d] += u[d][c] / grid.size();
+      mean_g[d] += g[d][c] / grid.size();
+      mean_next[d] += next[d][c] / grid.size();
+    }
+  double err = 0.0;
+  for (int d = 0; d < 3; ++d) err = std::max(err, std::abs(mean_next[d] - mean_u[d] - dt * mean_g[d]));
+  const double div = max_abs(fd_divergence(grid, next));
+  fmt::print("advance: mean-flow error {:.1e}, max |D u^(n+1)| {:.1e}\n", err, div);
+  EXPECT_LT(err, 1e-15);
+  EXPECT_LT(div, 1e-11);
+}
+
+TEST(NavierStokesFft, SkewSymmetricConvectionIsEnergyNeutral) {
+  ThreadPool pool(2);
+  NavierStokesFft ns(grid, {}, pool, FftPlanning::estimate);
+  VectorField u = random_field(grid, 6), N;  // not even divergence-free
+  ns.convection(u, N);
+  double work = 0.0, scale = 0.0;
+  for (int d = 0; d < 3; ++d)
+    for (Index c = 0; c < grid.size(); ++c) {
+      work += u[d][c] * N[d][c];
+      scale += std::abs(u[d][c] * N[d][c]);
+    }
+  fmt::print("skew-symmetric convection: sum u.N(u) = {:.1e} (sum |u.N| = {:.1e})\n", work, scale);
+  EXPECT_LT(std::abs(work), 1e-13 * scale);
+  // A uniform flow has no convective term.
+  VectorField uniform(grid, 0.3);
+  ns.convection(uniform, N);
+  double m = 0.0;
+  for (int d = 0; d < 3; ++d) m = std::max(m, max_abs(N[d]));
+  EXPECT_EQ(m, 0.0);
+}
+
+}  // namespace
+}  // namespace ib

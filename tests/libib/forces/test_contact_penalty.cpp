@@ -1,0 +1,107 @@
+// ContactPenalty: the hashed pair search finds exactly the brute-force pairs, F = -dE/dX,
+// the tangent matches finite differences, and regions sharing points are not partners.
+#include "forces/contact_penalty.hpp"
+
+#include "fd_check.hpp"
+#include "network/input_error.hpp"
+#include "quad_net.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+namespace {
+
+struct Cloud {
+  Eigen::Matrix3Xd X;
+  std::vector<fg::Index> points;
+  std::vector<int> group;
+};
+
+Cloud random_cloud(int n, double box, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-box, box);  // negative coordinates too
+  Cloud c;
+  c.X = Eigen::Matrix3Xd::NullaryExpr(3, n, [&] { return u(rng); });
+  for (int k = 0; k < n; ++k) {
+    c.points.push_back(k);
+    c.group.push_back(k % 3);
+  }
+  return c;
+}
+
+// Groups 0-1 and 1-2 in contact; 0-2 not; no contact within a group.
+const std::vector<char> partners{0, 1, 0, 1, 0, 1, 0, 1, 0};
+
+TEST(ContactPenalty, HashedPairsAreTheBruteForcePairs) {
+  const Cloud c = random_cloud(2000, 1.0, 3);
+  const double d = 0.08;
+  const ib::ContactPenalty contact(c.points, c.group, partners, {d, 1.0});
+  auto found = contact.pairs(c.X);
+  for (auto& [p, q] : found) std::tie(p, q) = std::minmax(p, q);
+  std::sort(found.begin(), found.end());
+  std::vector<std::pair<fg::Index, fg::Index>> brute;
+  for (int p = 0; p < 2000; ++p)
+    for (int q = p + 1; q < 2000; ++q)
+      if (partners[static_cast<std::size_t>(c.group[p] * 3 + c.group[q])] && (c.X.col(p) - c.X.col(q)).norm() < d)
+        brute.emplace_back(p, q);
+  std::printf("%zu pairs within %.2f (brute force %zu)\n", found.size(), d, brute.size());
+  EXPECT_GT(brute.size(), 100u);
+  EXPECT_EQ(found, brute);
+}
+
+TEST(ContactPenalty, ForceEnergyAndTangentAreConsistent) {
+  const Cloud c = random_cloud(40, 0.3, 4);
+  const ib::ContactPenalty contact(c.points, c.group, partners, {0.25, 100.0});
+  ASSERT_GT(contact.pairs(c.X).size(), 5u);
+  const double ef = ib::test::force_energy_error(contact, c.X, 0.0, 1e-7);
+  const double et = ib::test::tangent_error(contact, c.X, 0.0, 1e-7);
+  std::printf("contact: force vs -dE/dX %.2e, tangent vs FD %.2e\n", ef, et);
+  EXPECT_LT(ef, 1e-6);
+  EXPECT_LT(et, 1e-6);
+  const Eigen::Matrix3Xd F = ib::total_force(contact, c.X, 0.0);
+  EXPECT_LT(F.rowwise().sum().norm(), 1e-12 * F.cwiseAbs().maxCoeff());
+}
+
+TEST(ContactPenalty, RegionsThatShareNoPointArePartners) {
+  // Two 2 x 2 grids 1 mm apart and one glued to the first along an edge.
+  ib::test::QuadMesh m = ib::test::square_grid(1e-2, 1e-2, 2, 2);
+  const ib::test::QuadMesh top = ib::test::square_grid(1e-2, 1e-2, 2, 2, 1e-3);
+  const auto n0 = m.nodes.cols();
+  m.nodes.conservativeResize(3, 2 * n0);
+  m.nodes.rightCols(n0) = top.nodes;
+  m.region.assign(m.quads.size(), 0);
+  for (auto Q : top.quads) {
+    for (auto& k : Q) k += n0;
+    m.quads.push_back(Q);
+    m.region.push_back(1);
+  }
+  // region 2: a quad sharing the edge x = 1e-2 of region 0
+  const auto n = m.nodes.cols();
+  m.nodes.conservativeResize(3, n + 2);
+  m.nodes.col(n) << 2e-2, 0, 0;
+  m.nodes.col(n + 1) << 2e-2, 5e-3, 0;
+  m.quads.push_back({2, n, n + 1, 5});
+  m.region.push_back(2);
+  const ib::test::QuadNet q = ib::test::build_quad_net(m, 1e6, 1e-4, {"a", "b", "c"});
+  const auto contact = ib::make_region_contact(q.net, 0, {2e-3, 1.0});
+  ASSERT_NE(contact, nullptr);
+  bool a_b = false;
+  for (const auto& [p, r] : contact->pairs(q.net.points)) {
+    const double zp = q.net.points(2, p), zr = q.net.points(2, r);
+    EXPECT_NE(zp, zr) << "points of touching regions a and c must not interact";
+    a_b = true;
+  }
+  EXPECT_TRUE(a_b);
+}
+
+TEST(ContactPenalty, BadParametersAreInputErrors) {
+  EXPECT_THROW(ib::ContactPenalty({0, 1}, {0, 1}, {0, 1, 1, 0}, {0.0, 1.0}), fg::InputError);
+  EXPECT_THROW(ib::ContactPenalty({0, 1}, {0}, {0, 1, 1, 0}, {1.0, 1.0}), fg::InputError);
+  EXPECT_THROW(ib::ContactPenalty({0, 1}, {0, 2}, {0, 1, 1, 0}, {1.0, 1.0}), fg::InputError);
+  EXPECT_THROW(ib::ContactPenalty({0, 1}, {0, 1}, {0, 1, 1}, {1.0, 1.0}), fg::InputError);
+}
+
+}  // namespace

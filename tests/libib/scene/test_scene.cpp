@@ -1,0 +1,229 @@
+// The scene file: defaults, ranges, enums, paths, and a message naming file and key for
+// every kind of bad input.
+
+#include "scene/scene.hpp"
+
+#include "network/input_error.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+class SceneTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::path(IB_BINARY_DIR) / "test_scene_files" /
+          ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir);
+    fs::create_directories(dir / "nets");
+    std::ofstream(dir / "nets" / "sphere.json") << "{}";  // read_scene only checks it exists
+  }
+
+  // The issue's example scene.
+  json example() const {
+    return json::parse(R"({
+      "structures": [ { "network": "nets/sphere.json", "translate": [0.02, 0.02, 0.02] } ],
+      "fluid":  { "density": 1000, "viscosity": 1.0e-3, "box": [0.04, 0.04, 0.04], "grid": [32, 32, 32], "convection": true },
+      "time":   { "dt": 1.0e-5, "end": 0.01, "output_every": 0.001 },
+      "kernel": "ib4",
+      "probes": [ { "name": "p_in",  "type": "pressure", "at": [0.02, 0.02, 0.02] },
+                  { "name": "p_out", "type": "pressure", "at": [0.002, 0.002, 0.002] } ] })");
+  }
+
+  ib::Scene parse(const json& j) const {
+    const auto file = dir / "scene.json";
+    std::ofstream(file) << j.dump(2);
+    return ib::read_scene(file);
+  }
+
+  // The message of the InputError that parsing j throws ("" if none).
+  std::string error_of(const json& j) const {
+    try {
+      parse(j);
+    } catch (const fg::InputError& e) {
+      std::cout << "    message: " << e.what() << "\n";
+      return e.what();
+    }
+    return "";
+  }
+
+  void expect_error(const json& j, const std::string& key, const std::string& what = "") const {
+    const auto msg = error_of(j);
+    ASSERT_FALSE(msg.empty()) << "no error for " << key;
+    EXPECT_NE(msg.find("scene.json"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(key), std::string::npos) << msg;
+    if (!what.empty()) EXPECT_NE(msg.find(what), std::string::npos) << msg;
+  }
+
+  fs::path dir;
+};
+
+TEST_F(SceneTest, ExampleParsesWithDefaults) {
+  const auto s = parse(example());
+  EXPECT_EQ(s.mode, ib::RunMode::dynamic);
+  ASSERT_EQ(s.structures.size(), 1u);
+  EXPECT_EQ(s.structures[0].network, (dir / "nets" / "sphere.json").lexically_normal());
+  EXPECT_EQ(s.structures[0].translate, Eigen::Vector3d(0.02, 0.02, 0.02));
+  EXPECT_TRUE(s.structures[0].rotation.isIdentity());
+  EXPECT_EQ(s.fluid.grid, (std::array<int, 3>{32, 32, 32}));
+  EXPECT_EQ(s.time.num_steps, 1000);
+  EXPECT_EQ(s.time.output_stride, 100);
+  EXPECT_EQ(s.time.checkpoint_every, 0);
+  EXPECT_EQ(s.kernel, ib::KernelType::ib4);
+  ASSERT_EQ(s.probes.size(), 2u);
+  EXPECT_EQ(s.probes[1].name, "p_out");
+  EXPECT_EQ(s.probes[1].type, ib::ProbeType::pressure);
+  EXPECT_EQ(s.initial_velocity.type, ib::InitialVelocity::zero);
+  EXPECT_EQ(s.snapshots.stride, 0);
+  EXPECT_TRUE(s.loads.empty());
+  EXPECT_DOUBLE_EQ(s.guard.max_cfl, 1.0);
+}
+
+TEST_F(SceneTest, ResolvedSceneReadsBackTheSame) {
+  auto j = example();
+  j["structures"][0]["rotate"] = {{"axis", {0, 0, 2}}, {"angle_deg", 30}};
+  j["snapshots"] = {{"every", 0.002}, {"fields", {"pressure"}}};
+  j["initial_velocity"] = {{"type", "taylor-green"}, {"amplitude", 0.1}};
+  j["loads"] = json::array({{{"type", "pressure"}, {"region", "leaflet"}, {"value", -16000},
+                             {"ramp", 0.5}, {"ramp_shape", "smooth"}, {"side", "against-normal"},
+                             {"distribution", "centre"}}});
+  const auto s = parse(j);
+  const json echoed = ib::scene_to_json(s);
+  const auto again = ib::parse_scene(echoed, dir / "elsewhere" / "run.json");
+  EXPECT_EQ(ib::scene_to_json(again), echoed);
+  EXPECT_EQ(again.snapshots.stride, 200);
+  EXPECT_FALSE(again.snapshots.velocity);
+  EXPECT_EQ(again.loads[0].side, ib::PressureSide::against_normal);
+  EXPECT_EQ(again.loads[0].distribution, ib::PressureSplit::centre);
+  EXPECT_EQ(again.loads[0].ramp_shape, ib::RampShape::smooth);
+  EXPECT_TRUE(again.structures[0].rotation.isApprox(s.structures[0].rotation, 1e-15));
+}
+
+TEST_F(SceneTest, RotationsAxisAngleAndEuler) {
+  auto j = example();
+  j["structures"][0]["rotate"] = {{"axis", {0, 0, 1}}, {"angle_deg", 90}};
+  auto R = parse(j).structures[0].rotation;
+  EXPECT_LT((R * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
+  // Intrinsic z-y'-x'': (90, 0, 0) is the same quarter turn about z; (0, 90, 0) takes x to -z.
+  j["structures"][0]["rotate"] = {{"euler_deg", {90, 0, 0}}};
+  R = parse(j).structures[0].rotation;
+  EXPECT_LT((R * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
+  j["structures"][0]["rotate"] = {{"euler_deg", {0, 90, 0}}};
+  R = parse(j).structures[0].rotation;
+  EXPECT_LT((R * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-15);
+}
+
+TEST_F(SceneTest, StaticSceneNeedsNoFluid) {
+  const auto s = parse(json::parse(R"({ "mode": "static",
+      "structures": [ { "network": "nets/sphere.json" } ],
+      "loads": [ { "type": "pressure", "region": "leaflet", "value": 16000, "ramp": 1.0 } ] })"));
+  EXPECT_EQ(s.mode, ib::RunMode::statics);
+  EXPECT_FALSE(s.needs_fluid());
+  EXPECT_EQ(s.loads[0].value, 16000.0);
+  EXPECT_EQ(s.loads[0].distribution, ib::PressureSplit::even);
+}
+
+TEST_F(SceneTest, UnknownKeysAreErrors) {
+  auto j = example();
+  j["fluid"]["visocsity"] = 1e-3;
+  expect_error(j, "fluid.visocsity", "unknown key");
+  j = example();
+  j["probes"][1]["nmae"] = "x";
+  expect_error(j, "probes[1].nmae", "unknown key");
+  j = example();
+  j["outputs"] = 1;
+  expect_error(j, "outputs", "unknown key");
+  j = example();
+  j["structures"][0]["rotate"] = {{"axis", {0, 0, 1}}, {"angle_deg", 9}, {"angle", 9}};
+  expect_error(j, "structures[0].rotate.angle", "unknown key");
+}
+
+TEST_F(SceneTest, WrongTypesAndRanges) {
+  auto j = example();
+  j["fluid"]["density"] = "1000";
+  expect_error(j, "fluid.density", "expected a number");
+  j = example();
+  j["fluid"]["viscosity"] = -1;
+  expect_error(j, "fluid.viscosity", "-1");
+  j = example();
+  j["fluid"]["convection"] = 1;
+  expect_error(j, "fluid.convection", "true or false");
+  j = example();
+  j["kernel"] = "ib5";
+  expect_error(j, "kernel", "\"ib4\", \"ib3\", \"ib6\", \"bspline4\"");
+  j = example();
+  j["probes"][0]["type"] = "vorticity";
+  expect_error(j, "probes[0].type", "\"pressure\", \"velocity\"");
+  j = example();
+  j["probes"][0]["at"] = {0.02, 0.05, 0.02};
+  expect_error(j, "probes[0].at[1]", "outside the box");
+  j = example();
+  j["probes"][1]["name"] = "p_in";
+  expect_error(j, "probes[1].name", "used twice");
+  j = example();
+  j["structures"][0]["translate"] = {0.0, 0.0};
+  expect_error(j, "structures[0].translate", "3 numbers");
+  j = example();
+  j["time"]["output_every"] = 1.5e-5;
+  expect_error(j, "time.output_every", "whole multiple");
+  j = example();
+  j["time"]["checkpoint_every"] = 2.5;
+  expect_error(j, "time.checkpoint_every", "integer");
+  j = example();
+  j["time"].erase("dt");
+  expect_error(j, "time.dt", "missing");
+  j = example();
+  j.erase("fluid");
+  expect_error(j, "fluid", "missing");
+  j = example();
+  j["loads"] = json::array({{{"type", "pressure"}, {"region", "x"}, {"value", 1}, {"side", "up"}}});
+  expect_error(j, "loads[0].side", "along-normal");
+  j = example();
+  j["mode"] = "quasistatic";
+  expect_error(j, "mode", "\"static-ib\"");
+}
+
+TEST_F(SceneTest, BadGrids) {
+  for (const json& grid : {json{32, -3, 32}, json{32, 32}, json{32, 32.5, 32}, json{32, "32", 32},
+                           json{32, 32, 8192}})
+  {
+    auto j = example();
+    j["fluid"]["grid"] = grid;
+    expect_error(j, "fluid.grid");
+  }
+  auto j = example();
+  j["fluid"]["grid"] = {32, 32, 4};
+  j["kernel"] = "ib6";
+  expect_error(j, "fluid.grid[2]", "support");
+  // 64 x 32 x 32 (the paper's) and 32.0 written as a float are fine.
+  j = example();
+  j["fluid"]["grid"] = {64, 32.0, 32};
+  j["fluid"]["box"] = {0.08, 0.04, 0.04};
+  EXPECT_EQ(parse(j).fluid.grid, (std::array<int, 3>{64, 32, 32}));
+}
+
+TEST_F(SceneTest, MissingFilesAndBadJson) {
+  auto j = example();
+  j["structures"][0]["network"] = "nets/nothere.json";
+  expect_error(j, "structures[0].network", "not found");
+  EXPECT_THROW(ib::read_scene(dir / "absent.json"), fg::InputError);
+  std::ofstream(dir / "broken.json") << "{ \"fluid\": ";
+  try {
+    ib::read_scene(dir / "broken.json");
+    ADD_FAILURE() << "no error";
+  } catch (const fg::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.json: not valid JSON"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace

@@ -1,0 +1,242 @@
+// The ibpost command: exit codes 0/1/2, the files of a run, --frames, --positions,
+// --export-network, pictures, and no partial output on bad input.
+#include "network/frame_io.hpp"
+#include "network/network_io.hpp"
+
+#include "../libfibregen/post/test_networks.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkXMLImageDataWriter.h>
+
+#include <sys/wait.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace fg {
+namespace {
+
+struct ToolRun {
+  int code = -1;
+  std::string output;
+};
+
+ToolRun ibpost(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(IBPOST_EXE) + " " + args + " > '" + log.string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+std::size_t count_lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::size_t n = 0;
+  for (std::string l; std::getline(in, l);) ++n;
+  return n;
+}
+
+bool has_matplotlib() {
+  return std::system("/usr/bin/python3 -c 'import numpy, matplotlib' >/dev/null 2>&1") == 0;
+}
+
+// A results folder: the planar test net stretched by lambda = 1, 1.1, 1.2 along x at
+// t = 0, 0.1, 0.2, with probes.csv and one fluid snapshot.
+class IbpostCli : public ::testing::Test {
+ protected:
+  fs::path root, net_file, results;
+  Network net = testing::planar_network(6, 5);
+
+  void SetUp() override {
+    root = fs::temp_directory_path() /
+           ("ibpost_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "_" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    fs::create_directories(root / "results" / "frames");
+    net_file = root / "net.json";
+    results = root / "results";
+    write_network(net_file, net);
+    for (int step = 0; step < 3; ++step) {
+      Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
+      A(0, 0) = 1 + 0.1 * step;
+      Frame f;
+      f.step = step;
+      f.time = 0.1 * step;
+      f.points = testing::mapped(net.points, A);
+      write_frame(results / "frames" / frame_file_name(step), f);
+    }
+    std::ofstream(results / "probes.csv")
+        << "time,dp_valve,flow,orifice_area\n0,1000,0,0\n0.05,500,1e-5,1e-5\n0.1,100,4e-5,4e-5\n"
+           "0.15,50,2e-5,2e-5\n0.2,-200,0,0\n";
+  }
+  void TearDown() override { fs::remove_all(root); }
+
+  void write_snapshot(const fs::path& file) {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(9, 7, 11);
+    image->SetOrigin(-2e-3, -3e-3, -5e-3);
+    image->SetSpacing(1e-3, 1e-3, 1e-3);
+    vtkNew<vtkDoubleArray> u;
+    u->SetName("velocity");
+    u->SetNumberOfComponents(3);
+    u->SetNumberOfTuples(image->GetNumberOfPoints());
+    for (vtkIdType k = 0; k < image->GetNumberOfPoints(); ++k) {
+      double x[3];
+      image->GetPoint(k, x);
+      u->SetTuple3(k, 0, 0, std::exp(-(x[0] * x[0]) / 4e-6));  // a jet along z
+    }
+    image->GetPointData()->AddArray(u);
+    vtkNew<vtkXMLImageDataWriter> w;
+    w->SetFileName(file.c_str());
+    w->SetInputData(image);
+    ASSERT_EQ(w->Write(), 1);
+  }
+};
+
+TEST_F(IbpostCli, HelpVersionAndBadArguments) {
+  EXPECT_EQ(ibpost("--help", root / "log").code, 0);
+  const ToolRun v = ibpost("--version", root / "log");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.output.find("ibpost"), std::string::npos);
+  EXPECT_EQ(ibpost("", root / "log").code, 2);
+  EXPECT_EQ(ibpost(net_file.string(), root / "log").code, 2);  // neither results nor --positions
+  EXPECT_EQ(ibpost(net_file.string() + " " + results.string() + " --positions " + net_file.string(), root / "log").code, 2);
+  const ToolRun bad = ibpost(net_file.string() + " " + results.string() + " --frames 0.1,x", root / "log");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("--frames"), std::string::npos);
+  EXPECT_EQ(ibpost(net_file.string() + " " + results.string() + " --no-such-option", root / "log").code, 2);
+  EXPECT_FALSE(fs::exists(results / "post"));
+}
+
+TEST_F(IbpostCli, AllFramesWriteTheSeriesTableAndSummary) {
+  const ToolRun r = ibpost(net_file.string() + " " + results.string() + " --frames all --no-plots", root / "log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const fs::path out = results / "post";
+  for (const char* f : {"surface.pvd", "fibres.pvd", "elements.csv", "summary.json",
+                        "surface/surface_000000000.vtp", "surface/surface_000000002.vtp",
+                        "fibres/fibres_000000001.vtp"})
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  EXPECT_EQ(count_lines(out / "elements.csv"), net.elements.size() + 1);
+  const auto j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_EQ(j["frame"]["step"], 2);
+  EXPECT_EQ(j["frames"].size(), 3u);
+  const double e1 = j["frame"]["regions"]["leaflet"]["maxima"]["principal_green_strain"]["max"];
+  std::printf("summary: max principal Green strain %.15f (exact %.15f)\n", e1, (1.2 * 1.2 - 1) / 2);
+  EXPECT_NEAR(e1, (1.2 * 1.2 - 1) / 2, 1e-13);
+  EXPECT_NEAR(j["frames"][1]["max_principal_green_strain"].get<double>(), (1.1 * 1.1 - 1) / 2, 1e-13);
+  EXPECT_EQ(j["probes"]["peak_pressure_difference"]["value"], 1000);
+  EXPECT_EQ(j["probes"]["opening_times"].size(), 1u);
+  EXPECT_EQ(j["probes"]["closing_times"].size(), 1u);
+  // Nothing but the outputs is left beside the results.
+  EXPECT_EQ(std::distance(fs::directory_iterator(results), fs::directory_iterator()), 3);
+}
+
+TEST_F(IbpostCli, FramesByTimeAndOnlyWhatIsAskedFor) {
+  const ToolRun r = ibpost(net_file.string() + " " + results.string() +
+                       " --frames 0.09 --no-vtk --no-plots --no-summary -o " + (root / "out").string(), root / "log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(root / "out" / "elements.csv"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(root / "out"), fs::directory_iterator()), 1);
+  std::ifstream in(root / "out" / "elements.csv");
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);  // element 0: stretch 1.1 (frame at t = 0.1)
+  EXPECT_NE(line.find(",1.1"), std::string::npos) << line;
+  EXPECT_EQ(ibpost(net_file.string() + " " + results.string() + " --frames 7 --no-plots -o " +
+                   (root / "late").string(), root / "log").code, 1);
+  EXPECT_FALSE(fs::exists(root / "late"));
+}
+
+TEST_F(IbpostCli, PositionsAndExportNetwork) {
+  Network moved = net;
+  moved.points = testing::mapped(net.points, 1.25 * Eigen::Matrix3d::Identity());
+  write_network(root / "moved.json", moved);
+  const ToolRun r = ibpost(net_file.string() + " --positions " + (root / "moved.json").string() +
+                       " --no-plots --export-network " + (root / "exported.json").string(), root / "log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(std::ifstream(root / "moved_post" / "summary.json"));
+  EXPECT_NEAR(j["frame"]["regions"]["leaflet"]["maxima"]["fibre1_strain"]["max"].get<double>(), 0.25, 1e-13);
+  const Network exported = read_network(root / "exported.json");
+  EXPECT_EQ(exported.points, moved.points);
+  EXPECT_EQ(exported.segments.size(), net.segments.size());
+
+  // Only the export: no output folder at all.
+  fs::remove(root / "exported.json");
+  ASSERT_EQ(ibpost(net_file.string() + " " + results.string() + " --no-vtk --no-csv --no-summary --no-plots "
+                   "--export-network " + (root / "exported.json").string() + " -o " + (root / "none").string(),
+                   root / "log").code, 0);
+  EXPECT_TRUE(fs::exists(root / "exported.json"));
+  EXPECT_FALSE(fs::exists(root / "none"));
+}
+
+TEST_F(IbpostCli, BadInputExitsOneAndWritesNothing) {
+  // A frame whose point count does not match the network.
+  Frame f;
+  f.step = 3;
+  f.time = 0.3;
+  f.points = Eigen::Matrix3Xd::Zero(3, net.num_points() - 1);
+  write_frame(results / "frames" / frame_file_name(3), f);
+  fs::create_directories(root / "old");
+  std::ofstream(root / "old" / "keep.txt") << "previous run";
+  ToolRun r = ibpost(net_file.string() + " " + results.string() + " --frames all -o " + (root / "old").string(), root / "log");
+  std::printf("mismatch: %s", r.output.c_str());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("frame_000000003.bin"), std::string::npos);
+  EXPECT_NE(r.output.find("points"), std::string::npos);
+  EXPECT_EQ(std::distance(fs::directory_iterator(root / "old"), fs::directory_iterator()), 1);
+  fs::remove(results / "frames" / frame_file_name(3));
+
+  // Missing files.
+  r = ibpost((root / "nope.json").string() + " " + results.string(), root / "log");
+  std::printf("missing network: %s", r.output.c_str());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("nope.json"), std::string::npos);
+  r = ibpost(net_file.string() + " " + (root / "no_results").string(), root / "log");
+  std::printf("missing results: %s", r.output.c_str());
+  EXPECT_EQ(r.code, 1);
+  r = ibpost(net_file.string() + " --positions " + (root / "nope.json").string(), root / "log");
+  EXPECT_EQ(r.code, 1);
+  // A truncated frame.
+  {
+    std::ofstream(results / "frames" / frame_file_name(9), std::ios::binary) << "IBFRAME1";
+  }
+  EXPECT_EQ(ibpost(net_file.string() + " " + results.string() + " --frames all", root / "log").code, 1);
+  EXPECT_FALSE(fs::exists(results / "post"));
+  // Leftover staging folders: none.
+  for (const auto& e : fs::directory_iterator(root)) EXPECT_EQ(e.path().filename().string().find(".ibpost"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(results)) EXPECT_EQ(e.path().filename().string().find(".ibpost"), std::string::npos);
+}
+
+TEST_F(IbpostCli, Pictures) {
+  if (!has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy/matplotlib";
+  fs::create_directories(results / "fluid");
+  write_snapshot(results / "fluid" / "fluid_000000002.vti");
+  const ToolRun r = ibpost(net_file.string() + " " + results.string() + " --no-vtk", root / "log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* png : {"probes.png", "valve_principal_green_strain.png", "valve_fibre_strain.png", "fluid_slice.png"}) {
+    const fs::path p = results / "post" / "plots" / png;
+    EXPECT_TRUE(fs::is_regular_file(p)) << png << "\n" << r.output;
+    if (fs::is_regular_file(p)) EXPECT_GT(fs::file_size(p), 5000u) << png;
+  }
+  EXPECT_FALSE(fs::exists(results / "post" / ".plotdata"));
+  EXPECT_EQ(r.output.find("warn"), std::string::npos) << r.output;
+
+  // Without matplotlib: a clear warning, the numbers still written, exit 0.
+  const ToolRun no = ibpost(net_file.string() + " " + results.string() + " --no-vtk --python /bin/false -o " +
+                        (root / "noplot").string(), root / "log");
+  EXPECT_EQ(no.code, 0);
+  EXPECT_NE(no.output.find("matplotlib"), std::string::npos) << no.output;
+  EXPECT_TRUE(fs::is_regular_file(root / "noplot" / "elements.csv"));
+}
+
+}  // namespace
+}  // namespace fg

@@ -1,0 +1,117 @@
+// fibregen: a quad surface mesh (gmsh .msh/.geo, STEP/IGES, or any assimp surface format)
+// and a config (materials, chords, tethers, unit) to an IB fibre network file (Eq. 6 of the
+// paper). docs/fibregen.md documents the command, the config and the checks.
+//
+//   fibregen MESH --config CONFIG.json --output NETWORK.json|.cbor
+//            [--grid-spacing H] [--ibamr PREFIX] [--vtk FILE.vtp] [--quiet]
+//
+// Exit codes: 0 done; 1 bad input (nothing written); 2 bad command line.
+#include "build/build_network.hpp"
+#include "build/fibregen_config.hpp"
+#include "checks/gap_check.hpp"
+#include "checks/mesh_checks.hpp"
+#include "checks/network_summary.hpp"
+#include "export/ibamr_export.hpp"
+#include "export/vtk_export.hpp"
+#include "mesh/read_mesh.hpp"
+#include "network/input_error.hpp"
+#include "network/network_io.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <ibvalve/version.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+
+namespace {
+
+struct Options {
+  std::filesystem::path mesh, config, output, ibamr, vtk;
+  double grid_spacing = 0.0;  // [m]
+  bool quiet = false;
+};
+
+void log_all(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) spdlog::warn("{}", w);
+}
+
+void run(const Options& o) {
+  const fg::FibregenConfig config = fg::read_fibregen_config(o.config);
+  std::vector<std::string> warnings;
+  const fg::MeshImportOptions import{fg::metres_per_unit(config.unit), config.mesh_size};
+  fg::QuadMesh mesh = fg::read_mesh(o.mesh, import, warnings);
+  spdlog::info("{}: {} nodes, {} quads, {} surfaces, {} curves, {} point groups", o.mesh.string(), mesh.num_nodes(),
+               mesh.num_quads(), mesh.surface_names.size(), mesh.curves.size(), mesh.points.size());
+  fg::check_and_repair_mesh(mesh, o.mesh.string(), warnings);
+  fg::Network network = fg::build_network(mesh, config, warnings);
+  network.source = fg::make_network_source(o.mesh, config);
+  fg::validate_network(network, o.output.string());
+  log_all(warnings);
+
+  if (o.grid_spacing > 0) {
+    const std::vector<fg::RegionGap> gaps = fg::region_gaps(network);
+    if (gaps.empty()) spdlog::info("gap check: no two regions without a shared point");
+    for (const fg::RegionGap& g : gaps) {
+      const std::string text = fmt::format("gap between regions '{}' and '{}': {:.4g} m (points {} and {})",
+                                           network.regions[static_cast<std::size_t>(g.region_a)].name,
+                                           network.regions[static_cast<std::size_t>(g.region_b)].name, g.distance,
+                                           g.point_a, g.point_b);
+      if (g.distance < 2 * o.grid_spacing)
+        spdlog::warn("{} is below 2 h = {:.4g} m: the leaflets may stick together in the fluid", text, 2 * o.grid_spacing);
+      else
+        spdlog::info("{}", text);
+    }
+  }
+
+  fg::write_network(o.output, network);
+  if (!o.ibamr.empty()) fg::write_ibamr_structure(o.ibamr, network);
+  if (!o.vtk.empty()) fg::write_network_vtp(o.vtk, network);
+  for (const auto& line : fg::summary_lines(network, fg::summarize_network(network))) spdlog::info("{}", line);
+  spdlog::info("wrote {}", o.output.string());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fibregen: quad surface mesh + config -> immersed-boundary fibre network (Eq. 6)", "fibregen"};
+  app.set_version_flag("--version", fmt::format("fibregen {} ({})", ibvalve::version, ibvalve::git_revision));
+  Options o;
+  app.add_option("mesh", o.mesh, "surface mesh: .msh, .geo, .step/.stp, .iges/.igs, .stl, .obj, .ply, .gltf, ...")
+      ->required();
+  app.add_option("-c,--config", o.config, "fibregen config (JSON): unit, mesh_size, surfaces, chords, tethers")
+      ->required();
+  app.add_option("-o,--output", o.output, "network file to write (.json or .cbor)")
+      ->required()
+      ->check([](const std::string& s) {
+        const std::string ext = std::filesystem::path(s).extension().string();
+        return ext == ".json" || ext == ".cbor" ? std::string() : "the output must end in .json or .cbor";
+      });
+  app.add_option("--grid-spacing", o.grid_spacing, "fluid grid spacing h [m]: warn where regions come closer than 2h")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--ibamr", o.ibamr, "also write IBAMR PREFIX.vertex, .spring, .target");
+  app.add_option("--vtk", o.vtk, "also write the network for ParaView (.vtp)")->check([](const std::string& s) {
+    return std::filesystem::path(s).extension() == ".vtp" ? std::string() : "the VTK file must end in .vtp";
+  });
+  app.add_flag("-q,--quiet", o.quiet, "print warnings and errors only");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  spdlog::set_default_logger(spdlog::stderr_color_mt("fibregen"));  // stdout stays free
+  spdlog::set_pattern("%^%l%$: %v");
+  spdlog::set_level(o.quiet ? spdlog::level::warn : spdlog::level::info);
+  try {
+    run(o);
+  } catch (const fg::InputError& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    spdlog::error("internal error: {}", e.what());
+    return 1;
+  }
+  return 0;
+}
