@@ -1,3 +1,14 @@
 # Google Benchmark programs; bench/run_benchmarks.sh runs the whole-case benchmarks.
 add_executable(bench_network_io bench_network_io.cpp)
 target_link_libraries(bench_network_io PRIVATE fg::network benchmark::benchmark ib_warnings)
+
+# ib::core (issue 4): FFT round trips, spreading/interpolation per point, whole IB steps.
+foreach(_b bench_fft bench_coupling bench_step)
+  add_executable(${_b} ${_b}.cpp)
+  target_link_libraries(${_b} PRIVATE ib::core benchmark::benchmark ib_warnings)
+endforeach()
+target_link_libraries(bench_step PRIVATE ib::forces)
+
+# ibpost (issue 5): one 1e6-element frame processed and written.
+add_executable(bench_ibpost bench_ibpost.cpp)
+target_link_libraries(bench_ibpost PRIVATE fg::post benchmark::benchmark ib_warnings)

@@ -46,8 +46,16 @@ For k In {0:3}
   pout[k] = newp; Point(pout[k]) = {Rt * Cos(ang[k]), Rt * Sin(ang[k]), 0};
 EndFor
 // ang: K1 ~ -149 deg, S0 = -90, K2 ~ -31, A0 = 90: order around the circle K1, S0, K2, A0
-inner[0] = newl; Line(inner[0]) = {pin[0], pin[1]};
-inner[1] = newl; Line(inner[1]) = {pin[1], pin[2]};
+// The straight side is split where the post strips end (P1, P2): the strips' bottom edges
+// are these curves, shared with the plate (a conforming mesh, no duplicate nodes).
+pP1 = newp; Point(pP1) = {-a + gap, ys, 0};
+pP2 = newp; Point(pP2) = {a - gap, ys, 0};
+postA = newl; Line(postA) = {pin[0], pP1};
+inner[0] = newl; Line(inner[0]) = {pP1, pin[1]};
+inner[1] = newl; Line(inner[1]) = {pin[1], pP2};
+postB = newl; Line(postB) = {pP2, pin[2]};
+ng = Ceil(gap / mesh_size - 1e-9);
+Transfinite Curve{postA, postB} = ng + 1;
 // arc K2 -> A0 -> K1: t from 0 to pi
 pts[] = {};
 For j In {1:nSample - 1}
@@ -77,7 +85,15 @@ For k In {0:3}
   EndIf
   lout = Rt * d;
   nt = Ceil((lout > lin[k] ? lout : lin[k]) / mesh_size - 1e-9);
-  Transfinite Curve{inner[k], outer[k]} = nt + 1;
+  If (k <= 1)   // the straight side halves carry a post strip's edge too
+    If (nt < ng + 1)
+      nt = ng + 1;
+    EndIf
+    Transfinite Curve{inner[k]} = nt - ng + 1;
+  Else
+    Transfinite Curve{inner[k]} = nt + 1;
+  EndIf
+  Transfinite Curve{outer[k]} = nt + 1;
   ls = Rt - Sqrt(ix[k] ^ 2 + iy[k] ^ 2);
   If (Ceil(ls / mesh_size - 1e-9) > nr)
     nr = Ceil(ls / mesh_size - 1e-9);
@@ -87,34 +103,37 @@ Transfinite Curve{spoke[]} = nr + 1;
 plate[] = {};
 For k In {0:3}
   k1 = (k + 1) % 4;
-  cl = newll; Curve Loop(cl) = {inner[k], spoke[k1], -outer[k], -spoke[k]};
-  s = news; Surface(s) = {cl};
+  If (k == 0)
+    cl = newll; Curve Loop(cl) = {postA, inner[0], spoke[k1], -outer[k], -spoke[k]};
+  ElseIf (k == 1)
+    cl = newll; Curve Loop(cl) = {inner[1], postB, spoke[k1], -outer[k], -spoke[k]};
+  Else
+    cl = newll; Curve Loop(cl) = {inner[k], spoke[k1], -outer[k], -spoke[k]};
+  EndIf
+  s = news; Plane Surface(s) = {cl};
   Transfinite Surface{s} = {pin[k], pin[k1], pout[k1], pout[k]};
   Recombine Surface{s};
   plate[] += s;
 EndFor
 
-// post strips
+// post strips: bottom edge = postA / postB (shared with the plate), up to post_height
 strips[] = {};
-x0[] = {-a, a - gap};
+bottoms[] = {postA, postB};
+q1s[] = {pin[0], pP2};
+q2s[] = {pP1, pin[2]};
 For k In {0:1}
-  // the strip's outer bottom corner is the D's corner, shared with the plate
-  If (k == 0)
-    q1 = pin[0];
-    q2 = newp; Point(q2) = {x0[k] + gap, ys, 0};
-  Else
-    q1 = newp; Point(q1) = {x0[k], ys, 0};
-    q2 = pin[2];
-  EndIf
-  q3 = newp; Point(q3) = {x0[k] + gap, ys, post_height};
-  q4 = newp; Point(q4) = {x0[k], ys, post_height};
-  e1 = newl; Line(e1) = {q1, q2};
+  q1 = q1s[k];
+  q2 = q2s[k];
+  p1[] = Point{q1};
+  p2[] = Point{q2};
+  q3 = newp; Point(q3) = {p2[0], p2[1], post_height};
+  q4 = newp; Point(q4) = {p1[0], p1[1], post_height};
   e2 = newl; Line(e2) = {q2, q3};
   e3 = newl; Line(e3) = {q3, q4};
   e4 = newl; Line(e4) = {q4, q1};
-  Transfinite Curve{e1, e3} = Ceil(gap / mesh_size - 1e-9) + 1;
+  Transfinite Curve{e3} = ng + 1;
   Transfinite Curve{e2, e4} = Ceil(post_height / mesh_size - 1e-9) + 1;
-  cl = newll; Curve Loop(cl) = {e1, e2, e3, e4};
+  cl = newll; Curve Loop(cl) = {bottoms[k], e2, e3, e4};
   s = news; Plane Surface(s) = {cl};
   Transfinite Surface{s} = {q1, q2, q3, q4};
   Recombine Surface{s};
@@ -124,4 +143,4 @@ EndFor
 Physical Surface("housing") = {plate[]};
 Physical Surface("post_strips") = {strips[]};
 Physical Curve("rim") = {outer[]};
-Physical Curve("d_annulus") = {inner[]};
+Physical Curve("d_annulus") = {inner[], postA, postB};

@@ -49,8 +49,8 @@ For e In {0:11}
   Circle(arc[e]) = {corner[ea[e]], c, corner[eb[e]]};
 EndFor
 
-// Faces: corners in cyclic order; the orientation is made outward by the loop.
-fa[] = {0,2,6,4,  1,5,7,3,  0,4,5,1,  2,3,7,6,  0,1,3,2,  4,6,7,5};
+// Faces: corners in cyclic order, counter-clockwise seen from outside: outward normals.
+fa[] = {0,4,6,2,  1,3,7,5,  0,1,5,4,  2,6,7,3,  0,2,3,1,  4,5,7,6};
 For f In {0:5}
   For j In {0:3}
     p = fa[4*f + j];

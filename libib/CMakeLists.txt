@@ -61,10 +61,5 @@ add_library(ib_run
 add_library(ib::run ALIAS ib_run)
 target_include_directories(ib_run PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ib_run
-  PUBLIC fg::network Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC ib::core ib::forces ib::statics fg::network Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt spdlog::spdlog ib_version VTK::IOXML VTK::CommonCore VTK::CommonDataModel ib_warnings)
-foreach(_dep ib::core ib::forces ib::statics)   # temporary guard while those targets are written
-  if(TARGET ${_dep})
-    target_link_libraries(ib_run PUBLIC ${_dep})
-  endif()
-endforeach()

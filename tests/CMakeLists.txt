@@ -2,3 +2,4 @@
 add_subdirectory(libfibregen)
 add_subdirectory(libib)
 add_subdirectory(tools)
+add_subdirectory(geometry)

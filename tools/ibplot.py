@@ -34,8 +34,9 @@ def plot_valve(args):
     ax = fig.add_subplot(projection="3d")
     finite = values[np.isfinite(values)]
     vmin, vmax = (finite.min(), finite.max()) if finite.size else (0.0, 1.0)
-    if vmax <= vmin:
-        vmax = vmin + 1e-12
+    if vmax - vmin <= 1e-9 * max(abs(vmin), abs(vmax), 1e-300):  # uniform up to rounding
+        centre, half = (vmin + vmax) / 2, max(1e-3 * abs(vmin + vmax) / 2, 1e-12)
+        vmin, vmax = centre - half, centre + half
     norm = matplotlib.colors.Normalize(vmin, vmax)
     cmap = matplotlib.colormaps["viridis"]
     poly = Poly3DCollection(quads, facecolors=cmap(norm(values)), edgecolors="k",

@@ -28,6 +28,11 @@
 
 #include <fmt/format.h>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 namespace fg {
 namespace {
 
@@ -55,7 +60,7 @@ class ChunkedFile {
   void advance() { ++pos_; }
 
  private:
-  bool refill() {
+  [[gnu::noinline]] bool refill() {
     const std::size_t n = std::fread(buffer_.data(), 1, buffer_.size(), f_);
     pos_ = buffer_.data();
     end_ = pos_ + n;
@@ -90,12 +95,51 @@ class ByteIterator {
     file_->advance();
     return before;
   }
-  friend bool operator==(const ByteIterator& a, const ByteIterator& b) { return a.done() == b.done(); }
+  // nlohmann compares a position with the end only: test the end (no file) first.
+  friend bool operator==(const ByteIterator& a, const ByteIterator& b) {
+    if (!b.file_) return !a.file_ || a.file_->at_end();
+    if (!a.file_) return b.file_->at_end();
+    return a.file_ == b.file_;
+  }
 
  private:
-  bool done() const { return file_ == nullptr || file_->at_end(); }
   ChunkedFile* file_ = nullptr;
 };
+
+// ---- memory for the big arrays ----------------------------------------------------------------
+//
+// The arrays are first touched while parsing, one page fault per 4 KiB. On the virtual
+// machines this was measured on a fault costs ~40 us (first touch of 130 MB: 1.3 s, more than
+// the parse itself), so ask for transparent huge pages. A hint: it changes nothing where THP
+// is "always" or "never", and nothing for small arrays.
+
+void hint_huge_pages(const void* data, std::size_t bytes) {
+#ifdef __linux__
+  constexpr std::size_t huge = std::size_t{2} << 20;
+  if (bytes < 2 * huge) return;
+  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) & ~(page - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(page - 1);
+  madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+template <class T>
+void reserve(std::vector<T>& v, std::uint64_t n) {
+  if (n <= v.capacity()) return;
+  v.reserve(static_cast<std::size_t>(n));
+  hint_huge_pages(v.data(), v.capacity() * sizeof(T));
+}
+
+// push_back that grows geometrically through reserve(), so that new storage gets the hint.
+template <class T>
+T& append(std::vector<T>& v) {
+  if (v.size() == v.capacity()) reserve(v, std::max<std::size_t>(1024, 2 * v.capacity()));
+  return v.emplace_back();
+}
 
 // ---- the schema ---------------------------------------------------------------------------
 
@@ -214,7 +258,7 @@ constexpr Field chord_fields[] = {
     {"segments", {Want::array, Ctx::chord_segments}},
 };
 
-void set_coordinate(Target& t, std::size_t, Scalar& s) { t.coords.push_back(s.number); }
+void set_coordinate(Target& t, std::size_t, Scalar& s) { append(t.coords) = s.number; }
 void set_segment_point(Target& t, std::size_t k, Scalar& s) { (k == 0 ? t.net.segments.back().i : t.net.segments.back().j) = s.index; }
 void set_segment_stiffness(Target& t, std::size_t, Scalar& s) { t.net.segments.back().stiffness = s.number; }
 void set_segment_rest_length(Target& t, std::size_t, Scalar& s) { t.net.segments.back().rest_length = s.number; }
@@ -241,82 +285,56 @@ constexpr Slot element_recon_slots[] = {{Want::number, Ctx::skip, set_element_re
                                         {Want::number, Ctx::skip, set_element_recon}};
 constexpr Slot document_slots[] = {{Want::object, Ctx::root}};
 
-template <class T>
-void reserve(std::vector<T>& v, std::uint64_t bound) {
-  v.reserve(static_cast<std::size_t>(bound));
-}
-
-const Schema& schema_of(Ctx ctx) {
-  static const Schema document{.positions = document_slots, .shape = "one object"};
-  static const Schema root{.fields = root_fields};
-  static const Schema source{.fields = source_fields, .optional = 1u << 3};
-  static const Schema material{.fields = material_fields,
-                               .open = [](Target& t, std::uint64_t) { t.net.materials.emplace_back(); }};
-  static const Schema region{.fields = region_fields,
-                             .open = [](Target& t, std::uint64_t) { t.net.regions.emplace_back(); }};
-  static const Schema element{.fields = element_fields,
-                              .open = [](Target& t, std::uint64_t) { t.net.elements.emplace_back(); }};
-  static const Schema chord{.fields = chord_fields,
-                            .open = [](Target& t, std::uint64_t) { t.net.chords.emplace_back(); }};
-  static const Schema materials{.each = {Want::object, Ctx::material}};
-  static const Schema regions{.each = {Want::object, Ctx::region}};
+constexpr std::array<Schema, static_cast<std::size_t>(Ctx::skip) + 1> make_schemas() {
+  std::array<Schema, static_cast<std::size_t>(Ctx::skip) + 1> s{};
+  auto at = [&](Ctx c) -> Schema& { return s[static_cast<std::size_t>(c)]; };
+  at(Ctx::document) = {.positions = document_slots, .shape = "one object"};
+  at(Ctx::root) = {.fields = root_fields};
+  at(Ctx::source) = {.fields = source_fields, .optional = 1u << 3};  // config is optional
+  at(Ctx::material) = {.fields = material_fields,
+                       .open = [](Target& t, std::uint64_t) { t.net.materials.emplace_back(); }};
+  at(Ctx::region) = {.fields = region_fields,
+                     .open = [](Target& t, std::uint64_t) { t.net.regions.emplace_back(); }};
+  at(Ctx::element) = {.fields = element_fields,
+                      .open = [](Target& t, std::uint64_t) { append(t.net.elements); }};
+  at(Ctx::chord) = {.fields = chord_fields,
+                    .open = [](Target& t, std::uint64_t) { t.net.chords.emplace_back(); }};
+  at(Ctx::materials) = {.each = {Want::object, Ctx::material}};
+  at(Ctx::regions) = {.each = {Want::object, Ctx::region}};
   // min_entry_bytes: a point is at least 4 bytes of CBOR (header + 3 one-byte numbers), a
   // segment 5, a tether 6, an element 38 (its four keys alone take 24).
-  static const Schema points{.each = {Want::array, Ctx::point},
-                             .open = [](Target& t, std::uint64_t n) { reserve(t.coords, 3 * n); },
-                             .min_entry_bytes = 4};
-  static const Schema segments{.each = {Want::array, Ctx::segment},
-                               .open = [](Target& t, std::uint64_t n) { reserve(t.net.segments, n); },
-                               .min_entry_bytes = 5};
-  static const Schema elements{.each = {Want::object, Ctx::element},
-                               .open = [](Target& t, std::uint64_t n) { reserve(t.net.elements, n); },
-                               .min_entry_bytes = 38};
-  static const Schema chords{.each = {Want::object, Ctx::chord}};
-  static const Schema tethers{.each = {Want::array, Ctx::tether},
-                              .open = [](Target& t, std::uint64_t n) { reserve(t.net.tethers, n); },
-                              .min_entry_bytes = 6};
-  static const Schema point{.positions = point_slots, .shape = "3 numbers [x, y, z]"};
-  static const Schema segment{.positions = segment_slots, .shape = "4 entries [i, j, stiffness, rest_length]",
-                              .open = [](Target& t, std::uint64_t) { t.net.segments.emplace_back(); }};
-  static const Schema tether{.positions = tether_slots, .shape = "5 entries [point, ax, ay, az, stiffness]",
-                             .open = [](Target& t, std::uint64_t) { t.net.tethers.emplace_back(); }};
-  static const Schema element_points{.positions = element_point_slots,
-                                     .shape = "5 point indices [a1, a3, b1, b3, c]"};
-  static const Schema element_recon{.positions = element_recon_slots, .shape = "3 numbers [alpha, beta, gamma]"};
-  static const Schema chord_points{
-      .each = {Want::index, Ctx::skip, [](Target& t, std::size_t, Scalar& s) { t.net.chords.back().points.push_back(s.index); }},
+  at(Ctx::points) = {.each = {Want::array, Ctx::point},
+                     .open = [](Target& t, std::uint64_t n) { reserve(t.coords, 3 * n); },
+                     .min_entry_bytes = 4};
+  at(Ctx::segments) = {.each = {Want::array, Ctx::segment},
+                       .open = [](Target& t, std::uint64_t n) { reserve(t.net.segments, n); },
+                       .min_entry_bytes = 5};
+  at(Ctx::elements) = {.each = {Want::object, Ctx::element},
+                       .open = [](Target& t, std::uint64_t n) { reserve(t.net.elements, n); },
+                       .min_entry_bytes = 38};
+  at(Ctx::chords) = {.each = {Want::object, Ctx::chord}};
+  at(Ctx::tethers) = {.each = {Want::array, Ctx::tether},
+                      .open = [](Target& t, std::uint64_t n) { reserve(t.net.tethers, n); },
+                      .min_entry_bytes = 6};
+  at(Ctx::point) = {.positions = point_slots, .shape = "3 numbers [x, y, z]"};
+  at(Ctx::segment) = {.positions = segment_slots, .shape = "4 entries [i, j, stiffness, rest_length]",
+                      .open = [](Target& t, std::uint64_t) { append(t.net.segments); }};
+  at(Ctx::tether) = {.positions = tether_slots, .shape = "5 entries [point, ax, ay, az, stiffness]",
+                     .open = [](Target& t, std::uint64_t) { append(t.net.tethers); }};
+  at(Ctx::element_points) = {.positions = element_point_slots, .shape = "5 point indices [a1, a3, b1, b3, c]"};
+  at(Ctx::element_recon) = {.positions = element_recon_slots, .shape = "3 numbers [alpha, beta, gamma]"};
+  at(Ctx::chord_points) = {
+      .each = {Want::index, Ctx::skip, [](Target& t, std::size_t, Scalar& v) { t.net.chords.back().points.push_back(v.index); }},
       .open = [](Target& t, std::uint64_t n) { reserve(t.net.chords.back().points, n); }};
-  static const Schema chord_segments{
-      .each = {Want::index, Ctx::skip, [](Target& t, std::size_t, Scalar& s) { t.net.chords.back().segments.push_back(s.index); }},
+  at(Ctx::chord_segments) = {
+      .each = {Want::index, Ctx::skip, [](Target& t, std::size_t, Scalar& v) { t.net.chords.back().segments.push_back(v.index); }},
       .open = [](Target& t, std::uint64_t n) { reserve(t.net.chords.back().segments, n); }};
-  static const Schema none{};
-  switch (ctx) {
-    case Ctx::document: return document;
-    case Ctx::root: return root;
-    case Ctx::source: return source;
-    case Ctx::material: return material;
-    case Ctx::region: return region;
-    case Ctx::element: return element;
-    case Ctx::chord: return chord;
-    case Ctx::materials: return materials;
-    case Ctx::regions: return regions;
-    case Ctx::points: return points;
-    case Ctx::segments: return segments;
-    case Ctx::elements: return elements;
-    case Ctx::chords: return chords;
-    case Ctx::tethers: return tethers;
-    case Ctx::point: return point;
-    case Ctx::segment: return segment;
-    case Ctx::tether: return tether;
-    case Ctx::element_points: return element_points;
-    case Ctx::element_recon: return element_recon;
-    case Ctx::chord_points: return chord_points;
-    case Ctx::chord_segments: return chord_segments;
-    case Ctx::config:
-    case Ctx::skip: return none;
-  }
-  return none;
+  return s;  // config and skip have no schema: the handler treats them apart
 }
+
+constexpr auto schemas = make_schemas();
+
+const Schema& schema_of(Ctx ctx) { return schemas[static_cast<std::size_t>(ctx)]; }
 
 std::string describe_want(const Slot& slot) {
   switch (slot.want) {
@@ -657,6 +675,8 @@ Network parse_network(const fs::path& file, NetworkEncoding encoding) {
 
   Target& t = sax->target();
   const auto num_points = static_cast<Eigen::Index>(t.coords.size() / 3);
+  t.net.points.resize(3, num_points);
+  hint_huge_pages(t.net.points.data(), t.coords.size() * sizeof(double));
   t.net.points = Eigen::Map<const Eigen::Matrix3Xd>(t.coords.data(), 3, num_points);
   std::vector<double>().swap(t.coords);
   return std::move(t.net);

@@ -29,10 +29,9 @@ SpringState spring_state(const Segment& s, const Eigen::Matrix3Xd& X) {
 
 }  // namespace
 
-ElementFields compute_element_fields(const PostModel& model, const Eigen::Matrix3Xd& X) {
+void compute_element_fields(const PostModel& model, const Eigen::Matrix3Xd& X, ElementFields& f) {
   const Network& net = *model.network;
   const std::size_t n = net.elements.size();
-  ElementFields f;
   resize_all(f, n);
   for (std::size_t k = 0; k < n; ++k) {
     const Element& e = net.elements[k];
@@ -70,6 +69,11 @@ ElementFields compute_element_fields(const PostModel& model, const Eigen::Matrix
       f.fibre_piola[a][k] = m.piola;
     }
   }
+}
+
+ElementFields compute_element_fields(const PostModel& model, const Eigen::Matrix3Xd& X) {
+  ElementFields f;
+  compute_element_fields(model, X, f);
   return f;
 }
 
@@ -93,22 +97,27 @@ std::vector<NamedField> scalar_fields(const ElementFields& f) {
           {"segment_cb3_stretch", "-", &f.segment_stretch[3]}};
 }
 
-SegmentFields compute_segment_fields(const PostModel& model, const Eigen::Matrix3Xd& X) {
+void compute_segment_fields(const PostModel& model, const Eigen::Matrix3Xd& X, SegmentFields& f) {
   const Network& net = *model.network;
   const std::size_t n = net.segments.size();
-  SegmentFields f;
   f.length.resize(n);
   f.stretch.resize(n);
   f.force.resize(n);
-  f.stress.assign(n, 0.0);
+  f.stress.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const SpringState s = spring_state(net.segments[k], X);
     f.length[k] = s.length;
     f.stretch[k] = s.stretch();
     f.force[k] = s.force();
-    if (model.segment_chord[k] >= 0)
-      f.stress[k] = chord_stress(s, net.chords[model.segment_chord[k]].area);
+    f.stress[k] = model.segment_chord[k] >= 0
+                      ? chord_stress(s, net.chords[model.segment_chord[k]].area)
+                      : 0.0;
   }
+}
+
+SegmentFields compute_segment_fields(const PostModel& model, const Eigen::Matrix3Xd& X) {
+  SegmentFields f;
+  compute_segment_fields(model, X, f);
   return f;
 }
 

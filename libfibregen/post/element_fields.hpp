@@ -46,7 +46,11 @@ struct NamedField {
 };
 std::vector<NamedField> scalar_fields(const ElementFields& f);
 
-// X: 3 x #points, the positions of the frame (same point count as the network).
+// X: 3 x #points, the positions of the frame (same point count as the network). The
+// overloads with an output argument reuse its memory from frame to frame: at 1e6 elements,
+// first-touch page faults of fresh arrays cost as much as the arithmetic.
+void compute_element_fields(const PostModel& model, const Eigen::Matrix3Xd& X, ElementFields& out);
+void compute_segment_fields(const PostModel& model, const Eigen::Matrix3Xd& X, SegmentFields& out);
 ElementFields compute_element_fields(const PostModel& model, const Eigen::Matrix3Xd& X);
 SegmentFields compute_segment_fields(const PostModel& model, const Eigen::Matrix3Xd& X);
 

@@ -1,8 +1,10 @@
 #include "post/elements_csv.hpp"
 
-#include "post/atomic_file.hpp"
+#include <fmt/format.h>
 
 #include <charconv>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 
 namespace fg {
@@ -31,22 +33,40 @@ void write_elements_csv(const std::filesystem::path& file, const Network& net,
       &f.area,          &f.principal_green_strain, &f.principal_stretch, &f.principal_eng_strain,
       &f.fibre_strain[0], &f.fibre_strain[1],      &f.fibre_piola[0],    &f.fibre_piola[1]};
 
-  std::string out;
-  out.reserve(64 + f.size() * 200);
-  out += elements_csv_header;
-  out += '\n';
+  // Formatted in blocks into one reused buffer and streamed out: a 1e6-element table is
+  // ~170 MB, which as one string would cost its first-touch page faults on top.
+  auto tmp = file;
+  tmp += ".tmp";
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", tmp.string()));
+  std::string block;
+  constexpr std::size_t block_bytes = 1 << 20;
+  block.reserve(block_bytes + 512);
+  block += elements_csv_header;
+  block += '\n';
   char buf[32];
   for (std::size_t k = 0; k < f.size(); ++k) {
-    out.append(buf, std::to_chars(buf, buf + sizeof buf, k).ptr);
-    out += ',';
-    out += region[net.elements[k].region];
+    block.append(buf, std::to_chars(buf, buf + sizeof buf, k).ptr);
+    block += ',';
+    block += region[net.elements[k].region];
     for (const auto* c : columns) {
-      out += ',';
-      out.append(buf, std::to_chars(buf, buf + sizeof buf, (*c)[k]).ptr);
+      block += ',';
+      block.append(buf, std::to_chars(buf, buf + sizeof buf, (*c)[k]).ptr);
     }
-    out += '\n';
+    block += '\n';
+    if (block.size() >= block_bytes) {
+      out.write(block.data(), static_cast<std::streamsize>(block.size()));
+      block.clear();
+    }
   }
-  write_file_atomically(file, out);
+  out.write(block.data(), static_cast<std::streamsize>(block.size()));
+  if (!out.flush()) {
+    out.close();
+    std::filesystem::remove(tmp);
+    throw std::runtime_error(fmt::format("{}: write failed (disk full?)", tmp.string()));
+  }
+  out.close();
+  std::filesystem::rename(tmp, file);
 }
 
 }  // namespace fg

@@ -190,8 +190,9 @@ void make_plots(const PostOptions& o, const PlotInputs& in, const fs::path& dir,
     write_npy(data / "trace.npy", trace.empty() ? nullptr : trace[0].data(), {trace.size(), 4});
     static constexpr const char* axis = "xyz";
     run_plot(o, {"slice", "--speed", (data / "speed.npy").string(), "--trace",
-                 (data / "trace.npy").string(), "--extent",
-                 fmt::format("{},{},{},{}", s.u0, s.u1, s.v0, s.v1), "--axes",
+                 (data / "trace.npy").string(), 
+                 fmt::format("--extent={},{},{},{}", s.u0, s.u1, s.v0, s.v1),  // '=': values may start with '-'
+ "--axes",
                  fmt::format("{},{}", axis[s.u_axis], axis[s.v_axis]), "--title",
                  fmt::format("|u| on {} = {:.4g} m ({})", axis[s.normal_axis], s.at,
                              in.snapshot->filename().string()),

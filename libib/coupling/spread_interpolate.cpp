@@ -9,8 +9,15 @@ namespace ib {
 
 namespace {
 
-// out[NC p + c] = sum_{a,b,c} w_x[a] w_y[b] w_z[c] q_c(node) for the points [begin, end).
-// The inner loop runs along x over `support` nodes (contiguous unless wrapped).
+// Most points' x-stencils do not wrap around the periodic seam: their `support` nodes along
+// x are contiguous in memory, and the x-loop becomes a fixed-length contiguous loop that the
+// compiler unrolls and vectorises (bench_coupling measures the difference).
+template <int S>
+bool contiguous_x(const std::int32_t* idx) {
+  return idx[S - 1] == idx[0] + (S - 1);
+}
+
+// out[NC p + m] = sum_{a,b,c} w_x[a] w_y[b] w_z[c] q_m(node) for the points [begin, end).
 template <class Kernel, int NC>
 void interpolate_points(const DeltaWeights& W, const std::array<const double*, NC>& q,
                         Index begin, Index end, double* out) {
@@ -18,14 +25,22 @@ void interpolate_points(const DeltaWeights& W, const std::array<const double*, N
   for (Index p = begin; p < end; ++p) {
     const double* w = W.w.data() + 3 * S * p;
     const std::int32_t* idx = W.idx.data() + 3 * S * p;
+    const bool contiguous = contiguous_x<S>(idx);
     std::array<double, NC> acc{};
     for (int c = 0; c < S; ++c) {
       for (int b = 0; b < S; ++b) {
         const double wyz = w[S + b] * w[2 * S + c];
         const std::int32_t off = idx[S + b] + idx[2 * S + c];
         std::array<double, NC> line{};
-        for (int a = 0; a < S; ++a)
-          for (int m = 0; m < NC; ++m) line[std::size_t(m)] += w[a] * q[std::size_t(m)][off + idx[a]];
+        if (contiguous) {
+          for (int m = 0; m < NC; ++m) {
+            const double* row = q[std::size_t(m)] + off + idx[0];
+            for (int a = 0; a < S; ++a) line[std::size_t(m)] += w[a] * row[a];
+          }
+        } else {
+          for (int m = 0; m < NC; ++m)
+            for (int a = 0; a < S; ++a) line[std::size_t(m)] += w[a] * q[std::size_t(m)][off + idx[a]];
+        }
         for (int m = 0; m < NC; ++m) acc[std::size_t(m)] += wyz * line[std::size_t(m)];
       }
     }
@@ -33,27 +48,47 @@ void interpolate_points(const DeltaWeights& W, const std::array<const double*, N
   }
 }
 
-// f_c(node) += scale w_x[a] w_y[b] w_z[c] F_c for the points order[q] (or q when order is
-// null), q in [begin, end). The adjoint of interpolate_points with scale = 1 / (hx hy hz).
+// f_m(node) += scale w_x[a] w_y[b] w_z[c] F_m for the points order[q] (or q when order is
+// null), q in [begin, end): the adjoint of interpolate_points (scale = 1 / (hx hy hz)).
 template <class Kernel>
 void spread_points(const DeltaWeights& W, const double* F, const std::int32_t* order, Index begin,
                    Index end, double scale, const std::array<double*, 3>& f) {
   constexpr int S = Kernel::support;
+  double* __restrict f0 = f[0];
+  double* __restrict f1 = f[1];
+  double* __restrict f2 = f[2];
   for (Index q = begin; q < end; ++q) {
     const Index p = order ? order[q] : q;
     const double* w = W.w.data() + 3 * S * p;
     const std::int32_t* idx = W.idx.data() + 3 * S * p;
-    const double Fx = scale * F[3 * p], Fy = scale * F[3 * p + 1], Fz = scale * F[3 * p + 2];
+    // x-weights times the force, per component
+    double gx[S], gy[S], gz[S];
+    for (int a = 0; a < S; ++a) {
+      gx[a] = scale * F[3 * p] * w[a];
+      gy[a] = scale * F[3 * p + 1] * w[a];
+      gz[a] = scale * F[3 * p + 2] * w[a];
+    }
+    const bool contiguous = contiguous_x<S>(idx);
     for (int c = 0; c < S; ++c) {
       for (int b = 0; b < S; ++b) {
         const double wyz = w[S + b] * w[2 * S + c];
         const std::int32_t off = idx[S + b] + idx[2 * S + c];
-        const double gx = wyz * Fx, gy = wyz * Fy, gz = wyz * Fz;
-        for (int a = 0; a < S; ++a) {
-          const std::int32_t node = off + idx[a];
-          f[0][node] += w[a] * gx;
-          f[1][node] += w[a] * gy;
-          f[2][node] += w[a] * gz;
+        if (contiguous) {
+          double* __restrict r0 = f0 + off + idx[0];
+          double* __restrict r1 = f1 + off + idx[0];
+          double* __restrict r2 = f2 + off + idx[0];
+          for (int a = 0; a < S; ++a) {
+            r0[a] += wyz * gx[a];
+            r1[a] += wyz * gy[a];
+            r2[a] += wyz * gz[a];
+          }
+        } else {
+          for (int a = 0; a < S; ++a) {
+            const std::int32_t node = off + idx[a];
+            f0[node] += wyz * gx[a];
+            f1[node] += wyz * gy[a];
+            f2[node] += wyz * gz[a];
+          }
         }
       }
     }

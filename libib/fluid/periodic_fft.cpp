@@ -44,10 +44,12 @@ class Stopwatch {
 }  // namespace
 
 PeriodicFft::PeriodicFft(const Grid& grid, ThreadPool& pool, FftPlanning planning,
-                         const std::string& wisdom_path)
+                         const std::string& wisdom_path, FftThreading threading)
     : grid_(grid), pool_(pool) {
   const int nx = grid.n[0], ny = grid.n[1], nz = grid.n[2];
-  fftw_threads_ = pool.size() > 1 && grid.size() >= Index(128) * 128 * 128;
+  const bool big = grid.size() >= Index(128) * 128 * 128;
+  fftw_threads_ = pool.size() > 1 && (threading == FftThreading::fftw ||
+                                      (threading == FftThreading::automatic && big));
   std::lock_guard lock(planner_mutex());
   static const bool threads_ready = fftw_init_threads() != 0;
   if (!threads_ready) throw std::runtime_error("FFTW: fftw_init_threads failed");

@@ -28,6 +28,13 @@ namespace ib {
 using Complex = std::complex<double>;
 using ComplexField = std::vector<Complex, AlignedAllocator<Complex>>;
 
+// How a VectorField's transforms use more than one thread.
+enum class FftThreading {
+  automatic,       // components below 128^3 nodes, fftw from 128^3 on (docs/benchmarks.md)
+  components,      // the three components concurrently, each on a one-thread plan
+  fftw,            // one component after the other, each with FFTW's own threads
+};
+
 struct SpectralRange {
   std::array<int, 3> begin{};  // first (kx, ky, kz) index held locally
   std::array<int, 3> end{};    // one past the last
@@ -40,7 +47,8 @@ class PeriodicFft {
   // smaller grids: one-thread plans, and the three components of a VectorField are
   // transformed concurrently on the pool (FFTW's threads gain nothing there, TOOLCHAIN.md).
   PeriodicFft(const Grid& grid, ThreadPool& pool, FftPlanning planning,
-              const std::string& wisdom_path = "");
+              const std::string& wisdom_path = "",
+              FftThreading threading = FftThreading::automatic);
   ~PeriodicFft();
   PeriodicFft(const PeriodicFft&) = delete;
   PeriodicFft& operator=(const PeriodicFft&) = delete;

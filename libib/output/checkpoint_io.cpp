@@ -133,7 +133,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
   // for terabytes.
   const auto fits = [&](std::uint64_t n) {
     if (n > file_size)
-      throw fg::InputError(fmt::format("{}: checkpoint is damaged (a length of {} exceeds the file)",
+      throw fg::InputError(fmt::format("{}: checkpoint is truncated or damaged (a length of {} exceeds the file)",
                                        file.string(), n));
   };
   const auto meta_size = r.value<std::uint64_t>();

@@ -1,15 +1,85 @@
 #include "run/run_static.hpp"
 
-#include "network/input_error.hpp"
+#include "output/results_folder.hpp"
+#include "run/run_json.hpp"
+#include "run/scene_setup.hpp"
+#include "statics/static_solver.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
 
 namespace ib {
 
-// TEMPORARY until ib::statics exists: says so instead of pretending.
-RunSummary run_static(const Scene& scene, const RunOptions&) {
-  throw fg::InputError(fmt::format("{}: mode \"static\": the structure-only solver (ib::statics) "
-                                   "is not part of this build yet", scene.file.string()));
+RunSummary run_static(const Scene& scene, const RunOptions& opt) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const SceneSetup setup = setup_scene(scene);
+
+  // The load path: the ramps rise to their final values at the longest ramp time.
+  double t_end = 0.0;
+  for (const auto& l : scene.loads) t_end = std::max(t_end, l.ramp);
+  if (t_end == 0.0) {
+    t_end = 1.0;
+    if (!scene.loads.empty())
+      spdlog::warn("{}: no load has a ramp, so the full load is applied in one step (give "
+                   "\"ramp\" > 0 for load stepping)", scene.file.string());
+  }
+  StaticOptions so;
+  so.t_end = t_end;
+  so.tolerance = scene.statics.tolerance;
+  so.max_newton_iterations = scene.statics.max_iterations;
+  so.first_step = scene.statics.first_step;
+  so.max_step = std::max(so.max_step, so.first_step);
+  so.dynamic_relaxation = scene.statics.dynamic_relaxation;
+
+  ResultsFolder folder(opt.output_dir, {});
+  folder.write_frame(fg::Frame{0.0, 0, setup.X});
+  const StaticResult r = solve_static(setup.forces, setup.X, so);
+  // Step 1 is the equilibrium (or the last converged state): ibpost's "last" frame.
+  folder.write_frame(fg::Frame{r.load_factor * t_end, 1, r.X});
+
+  RunSummary summary;
+  summary.steps = 1;
+  summary.time = r.load_factor * t_end;
+  summary.iterations = r.iterations;
+  summary.residual = r.residual;
+  summary.ok = r.converged;
+  if (!r.converged)
+    summary.failure = fmt::format("{}: the static solver stopped at {:.4g} % of the load with "
+                                  "residual {:.3e} N after {} Newton and {} relaxation iterations; "
+                                  "frame 1 holds the last converged state",
+                                  scene.file.string(), 100.0 * r.load_factor, r.residual,
+                                  r.iterations, r.relaxation_iterations);
+  summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+
+  RunTimes times;
+  times.total = summary.wall_seconds;
+  times.loop = summary.wall_seconds;
+  auto j = run_json(RunInfo{&scene, &setup, opt.threads, std::nullopt},
+                    r.converged ? "completed" : "failed", summary, times, PhaseTimes{});
+  j.erase("timings");
+  j["timings"] = {{"total", times.total}};
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& s : r.log)
+    steps.push_back({{"t", s.t}, {"step", s.step}, {"iterations", s.iterations},
+                     {"residual", s.residual}, {"converged", s.converged}, {"method", s.method}});
+  j["static"] = {{"converged", r.converged},
+                 {"load_factor", r.load_factor},
+                 {"load_time", t_end},
+                 {"iterations", r.iterations},
+                 {"relaxation_iterations", r.relaxation_iterations},
+                 {"residual", r.residual},
+                 {"load_steps", steps}};
+  folder.write_run_json(j);
+  if (!opt.quiet)
+    spdlog::info("static equilibrium: {} at {:.4g} % of the load, {} Newton iterations, residual {:.3e} N",
+                 r.converged ? "converged" : "NOT converged", 100.0 * r.load_factor, r.iterations,
+                 r.residual);
+  return summary;
 }
 
 }  // namespace ib

@@ -194,7 +194,8 @@ StaticSpec parse_static(JsonReader r) {
   StaticSpec s;
   s.tolerance = r.number("tolerance", s.tolerance, 1.0e-15, 1.0);
   s.max_iterations = static_cast<int>(r.integer("max_iterations", s.max_iterations, 1, 100000));
-  s.load_steps = static_cast<int>(r.integer("load_steps", s.load_steps, 1, 100000));
+  s.first_step = r.number("first_step", s.first_step, 1.0e-6, 1.0);
+  s.dynamic_relaxation = r.boolean("dynamic_relaxation", s.dynamic_relaxation);
   r.finish();
   return s;
 }
@@ -327,7 +328,8 @@ json scene_to_json(const Scene& s) {
                 {"energy_bound", s.guard.energy_bound}};
   j["static"] = {{"tolerance", s.statics.tolerance},
                  {"max_iterations", s.statics.max_iterations},
-                 {"load_steps", s.statics.load_steps}};
+                 {"first_step", s.statics.first_step},
+                 {"dynamic_relaxation", s.statics.dynamic_relaxation}};
   return j;
 }
 

@@ -105,11 +105,14 @@ struct GuardSpec {
   double energy_bound = 10.0;
 };
 
-// Options of the structure-only static solver (mode "static").
+// Options of the structure-only static solver (mode "static", ib::statics). The loads'
+// ramps define the load path: the equilibrium is sought at the longest ramp time, where
+// every load has its final value, in load steps along it.
 struct StaticSpec {
-  double tolerance = 1.0e-8;   // relative residual |F| / |F_ref|
-  int max_iterations = 200;    // Newton iterations per load step
-  int load_steps = 10;         // pressure applied in this many equal increments
+  double tolerance = 1.0e-9;    // relative residual ||F|| / (largest force model's ||F_m||)
+  int max_iterations = 60;      // Newton iterations per load step
+  double first_step = 0.1;      // first load step, a fraction of the full load
+  bool dynamic_relaxation = true;  // fall back to dynamic relaxation where Newton fails
 };
 
 struct Scene {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace ib {
@@ -23,17 +24,11 @@ double converged_below(const ForceSum& forces, const Eigen::Matrix3Xd& X, double
   return o.tolerance * force_scale(forces, X, t) + o.force_tolerance;
 }
 
-struct NewtonOutcome {
-  bool converged = false;
-  int iterations = 0;
-  double residual = 0.0;
-};
-
-// The shift matrix S: a graph Laplacian over the points, S_ij = -w_ij (i != j) and
-// S_ii = sum_j w_ij in each component, with w_ij the mean |diagonal entry| of K's block
-// (i, j). K + mu S is K with an isotropic tension added to every coupling (for a spring at
-// rest, the stiffness of a pre-tension mu s L in every direction): unlike mu I it moves a
-// mechanism's points together, so a shifted step from a flat membrane is a smooth bulge.
+// The pre-tension of the continuation: zero-rest-length springs on every coupling of the
+// tangent, with stiffness mu w_ij (w_ij the mean |diagonal entry| of K's block (i, j)), i.e.
+// the force -mu S X with S the graph Laplacian of the weights in each component. For a
+// spring at rest it is a tension mu s L: stiffness mu s across the spring, which a flat
+// membrane at rest length and edge midpoints of a slack fibre family lack.
 Eigen::SparseMatrix<double> coupling_laplacian(const Eigen::SparseMatrix<double>& K) {
   const Eigen::Index n = K.rows() / 3;
   std::vector<Eigen::Triplet<double>> w;
@@ -44,6 +39,7 @@ Eigen::SparseMatrix<double> coupling_laplacian(const Eigen::SparseMatrix<double>
         w.emplace_back(static_cast<int>(it.row() / 3), static_cast<int>(c / 3), std::abs(it.value()) / 3);
   Eigen::SparseMatrix<double> W(n, n);
   W.setFromTriplets(w.begin(), w.end());
+  W = 0.5 * (W + Eigen::SparseMatrix<double>(W.transpose()));  // symmetric: a conservative tension
   std::vector<Eigen::Triplet<double>> S;
   S.reserve(6 * static_cast<std::size_t>(W.nonZeros()));
   for (Eigen::Index j = 0; j < W.outerSize(); ++j)
@@ -58,56 +54,125 @@ Eigen::SparseMatrix<double> coupling_laplacian(const Eigen::SparseMatrix<double>
   return M;
 }
 
-// Newton at fixed load time t, from X (updated in place), on (K + mu S) dx = F with a
-// backtracking line search on ||F||. mu (relative, carried from step to step) follows
-// switched evolution relaxation: it shrinks with the residual after an accepted step and
-// grows tenfold when the line search finds no decrease, so the iteration moves from
-// damped, tension-stabilised steps far from equilibrium to pure Newton near it.
-NewtonOutcome newton(const ForceSum& forces, double t, Eigen::Matrix3Xd& X, const StaticOptions& o,
-                     LinearSolve& solver, double& mu) {
-  constexpr double max_shift = 1e4, first_shift = 1e-2, armijo = 1e-4;
-  constexpr int max_halvings = 5;
+// The system Newton solves: F(X, t) - mu S X = 0 (mu = 0: the real equilibrium).
+struct System {
+  const ForceSum& forces;
+  double t;
+  double mu = 0.0;
+  const Eigen::SparseMatrix<double>* S = nullptr;
+
+  Eigen::Matrix3Xd residual(const Eigen::Matrix3Xd& X) const {
+    Eigen::Matrix3Xd G = total_force(forces, X, t);
+    if (mu > 0.0) {
+      const Eigen::VectorXd SX = *S * as_vector(X);
+      Eigen::Map<Eigen::VectorXd>(G.data(), G.size()) -= mu * SX;
+    }
+    return G;
+  }
+  void tangent(const Eigen::Matrix3Xd& X, Eigen::SparseMatrix<double>& K) const {
+    tangent_matrix(forces, X, t, K);
+    if (mu > 0.0) K += mu * *S;
+  }
+};
+
+struct NewtonOutcome {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0.0;
+};
+
+// The residual that round-off alone leaves at X: forces are sums of terms K_ij x_j in
+// absolute coordinates (a tether of 1e7 N/m at 5 mm carries 5e4 N of cancelling terms),
+// so ||G|| cannot go below about eps || |K| |x| ||.
+double roundoff_floor(const Eigen::SparseMatrix<double>& K, const Eigen::Matrix3Xd& X) {
+  const Eigen::VectorXd ax = as_vector(X).cwiseAbs();
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(K.rows());
+  for (Eigen::Index c = 0; c < K.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it)
+      s[it.row()] += std::abs(it.value()) * ax[c];
+  return 64 * std::numeric_limits<double>::epsilon() * s.norm();
+}
+
+// Newton with a backtracking (Armijo) line search on ||G|| from X, updated in place.
+// Converged when ||G|| <= max(tol, round-off floor); fails when the line search finds no
+// decrease.
+NewtonOutcome newton(const System& sys, Eigen::Matrix3Xd& X, double tol, int max_iterations,
+                     LinearSolve& solver) {
+  constexpr double armijo = 1e-4;
+  constexpr int max_halvings = 8;
   NewtonOutcome out;
-  Eigen::Matrix3Xd F = total_force(forces, X, t);
-  out.residual = F.norm();
-  Eigen::SparseMatrix<double> K, S;
+  Eigen::Matrix3Xd G = sys.residual(X);
+  out.residual = G.norm();
+  Eigen::SparseMatrix<double> K;
   Eigen::VectorXd dx;
-  for (out.iterations = 0; out.iterations <= o.max_newton_iterations; ++out.iterations) {
+  for (out.iterations = 0;; ++out.iterations) {
     if (!std::isfinite(out.residual)) return out;
-    if (out.residual <= converged_below(forces, X, t, o)) {
+    if (out.residual <= tol) {
       out.converged = true;
       return out;
     }
-    if (out.iterations == o.max_newton_iterations) return out;
-    tangent_matrix(forces, X, t, K);
-    S.resize(0, 0);
+    sys.tangent(X, K);
+    if (out.residual <= roundoff_floor(K, X)) {
+      out.converged = true;
+      return out;
+    }
+    if (out.iterations == max_iterations) return out;
+    if (!solver.factorize(K) || !solver.solve(as_vector(G), dx)) return out;
+    const Eigen::Map<const Eigen::Matrix3Xd> DX(dx.data(), 3, X.cols());
     bool accepted = false;
-    while (!accepted) {
-      if (mu > o.shift && S.size() == 0) S = coupling_laplacian(K);
-      const Eigen::SparseMatrix<double> Ks = mu > o.shift ? Eigen::SparseMatrix<double>(K + mu * S) : K;
-      if (solver.factorize(Ks) && solver.solve(as_vector(F), dx)) {
-        const Eigen::Map<const Eigen::Matrix3Xd> DX(dx.data(), 3, X.cols());
-        double a = 1.0;
-        for (int h = 0; h <= max_halvings && !accepted; ++h, a *= 0.5) {
-          Eigen::Matrix3Xd Xn = X + a * DX;
-          Eigen::Matrix3Xd Fn = total_force(forces, Xn, t);
-          const double rn = Fn.norm();
-          if (std::isfinite(rn) && rn <= (1.0 - armijo * a) * out.residual) {
-            mu = std::max(mu * std::clamp(rn / out.residual, 0.01, 1.0), o.shift);
-            X = std::move(Xn);
-            F = std::move(Fn);
-            out.residual = rn;
-            accepted = true;
-          }
-        }
-      }
-      if (!accepted) {
-        mu = std::max(mu * 10.0, first_shift);
-        if (mu > max_shift) return out;
+    double a = 1.0;
+    for (int h = 0; h <= max_halvings && !accepted; ++h, a *= 0.5) {
+      Eigen::Matrix3Xd Xn = X + a * DX;
+      Eigen::Matrix3Xd Gn = sys.residual(Xn);
+      const double rn = Gn.norm();
+      if (std::isfinite(rn) && rn <= (1.0 - armijo * a) * out.residual) {
+        X = std::move(Xn);
+        G = std::move(Gn);
+        out.residual = rn;
+        accepted = true;
       }
     }
+    if (!accepted) return out;
   }
-  return out;
+}
+
+// Pre-tension continuation at load t: solve F - mu S X = 0 for mu = mu_0, mu_0/4, ... from
+// X, each from the last, then mu = 0. Newton on the pre-tensioned system is regular even at
+// a flat membrane at rest length; as mu falls, the load's own tension takes over. A failed
+// continuation step is retried with a gentler reduction.
+NewtonOutcome pretension_continuation(const ForceSum& forces, double t, Eigen::Matrix3Xd& X,
+                                      const StaticOptions& o, LinearSolve& solver) {
+  constexpr double mu_0 = 0.1, mu_last = 1e-7;
+  NewtonOutcome total;
+  Eigen::SparseMatrix<double> K;
+  tangent_matrix(forces, X, t, K);
+  const Eigen::SparseMatrix<double> S = coupling_laplacian(K);
+  double mu = mu_0, factor = 0.25, mu_done = -1.0;
+  Eigen::Matrix3Xd X_done = X;
+  while (true) {
+    const System sys{forces, t, mu, &S};
+    Eigen::Matrix3Xd Xt = X_done;
+    // The continuation steps need only be solved loosely; the last (mu = 0) exactly.
+    const double tol = mu > 0.0 ? 1e-3 * force_scale(forces, Xt, t) : converged_below(forces, Xt, t, o);
+    const NewtonOutcome n = newton(sys, Xt, tol, o.max_newton_iterations, solver);
+    total.iterations += n.iterations;
+    total.residual = n.residual;
+    if (n.converged) {
+      X_done = std::move(Xt);
+      mu_done = mu;
+      if (mu == 0.0) {
+        total.converged = true;
+        X = std::move(X_done);
+        return total;
+      }
+      mu = mu * factor < mu_last ? 0.0 : mu * factor;
+    } else {
+      if (mu_done < 0.0) return total;  // not even the most pre-tensioned system converges
+      factor = std::sqrt(factor);
+      if (factor > 0.9) return total;
+      mu = mu_done * factor;
+    }
+  }
 }
 
 }  // namespace
@@ -120,19 +185,9 @@ StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, co
   probe = {};
 
   LinearSolve solver(o.linear_solver);
-  double mu = o.shift;
   const double t_end = o.t_end;
   double t = 0.0, dt = o.first_step * t_end, dt_prev = 0.0;
   std::optional<Eigen::Matrix3Xd> X_prev;  // the equilibrium before the last, for the predictor
-
-  auto relax_at = [&](double t_try, Eigen::Matrix3Xd& X) {
-    RelaxationOptions ro;
-    ro.max_iterations = o.max_relaxation_iterations;
-    ro.tolerance = converged_below(forces, X, t_try, o);
-    const RelaxationResult r = relax(forces, t_try, X, ro);
-    res.relaxation_iterations += r.iterations;
-    return r;
-  };
 
   // The start may not be in equilibrium at t = 0 (pre-tension): solve there first.
   bool first = true;
@@ -143,23 +198,36 @@ StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, co
     if (X_prev && dt_prev > 0.0) X += (step / dt_prev) * (res.X - *X_prev);  // secant predictor
     LoadStepLog entry{t_try, step, 0, 0.0, false, "newton"};
     if (has_tangent) {
-      const NewtonOutcome n = newton(forces, t_try, X, o, solver, mu);
+      const NewtonOutcome n = newton({forces, t_try}, X, converged_below(forces, X, t_try, o),
+                                     o.max_newton_iterations, solver);
       entry.iterations = n.iterations;
       entry.residual = n.residual;
       entry.converged = n.converged;
       res.iterations += n.iterations;
+      if (!n.converged) {
+        res.log.push_back(entry);
+        X = res.X;
+        const NewtonOutcome c = pretension_continuation(forces, t_try, X, o, solver);
+        entry = {t_try, step, c.iterations, c.residual, c.converged, "newton with pre-tension"};
+        res.iterations += c.iterations;
+      }
     }
-    const bool give_up_newton = !has_tangent || (!entry.converged && step <= o.min_step * t_end);
-    if (!entry.converged && give_up_newton && o.dynamic_relaxation) {
+    const bool smallest = step <= o.min_step * t_end;
+    if (!entry.converged && (!has_tangent || smallest) && o.dynamic_relaxation) {
       res.log.push_back(entry);
       X = res.X;
-      const RelaxationResult r = relax_at(t_try, X);
+      RelaxationOptions ro;
+      ro.max_iterations = o.max_relaxation_iterations;
+      ro.tolerance = converged_below(forces, X, t_try, o);
+      const RelaxationResult r = relax(forces, t_try, X, ro);
+      res.relaxation_iterations += r.iterations;
       entry = {t_try, step, r.iterations, r.residual, r.converged, "relaxation"};
       if (!r.converged && has_tangent) {
         // Relaxation got past what stopped Newton (a mechanism, a snap) but converges
         // slowly near equilibrium: let Newton finish from where it got to.
         res.log.push_back(entry);
-        const NewtonOutcome n = newton(forces, t_try, X, o, solver, mu);
+        const NewtonOutcome n = newton({forces, t_try}, X, converged_below(forces, X, t_try, o),
+                                       o.max_newton_iterations, solver);
         res.iterations += n.iterations;
         entry = {t_try, step, n.iterations, n.residual, n.converged, "newton after relaxation"};
       }
@@ -173,16 +241,13 @@ StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, co
       res.X = std::move(X);
       res.residual = entry.residual;
       t = t_try;
-      if (entry.method != "relaxation" && entry.iterations <= 6) dt = std::min(2.0 * dt, o.max_step * t_end);
+      if (entry.method == "newton" && entry.iterations <= 6) dt = std::min(2.0 * dt, o.max_step * t_end);
       first = false;
-    } else if (give_up_newton) {
-      break;  // neither Newton nor relaxation reached equilibrium at the smallest step
-    } else if (first) {
-      break;  // not even the unloaded start converges
+    } else if (first || smallest || !has_tangent) {
+      break;  // no equilibrium at the smallest step (or at the unloaded start)
     } else {
-      dt = 0.5 * step;
+      dt = std::max(0.5 * step, o.min_step * t_end);
       X_prev.reset();  // the predictor may be what failed
-      dt = std::max(dt, o.min_step * t_end * 0.999);
     }
   }
   res.load_factor = t_end > 0.0 ? t / t_end : 1.0;

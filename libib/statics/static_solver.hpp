@@ -6,16 +6,18 @@
 //  - load stepping along the pseudo time t of the load ramps (the ramps define the load
 //    path; loads are full at t_end), the step halved on failure and grown after easy steps;
 //  - a backtracking line search on the residual norm ||F||;
-//  - an adaptive shift K + mu S, S a graph Laplacian with the weights of K's couplings (an
-//    isotropic pre-tension added to every spring), zero near equilibrium and raised when a
-//    step fails: it removes the zero-stiffness mechanism of a flat membrane at rest length
-//    and of edge midpoints whose fibre family is slack (DESIGN.md) and keeps the steps
-//    smooth, where a shift mu I would move each point alone;
+//  - pre-tension continuation where Newton fails: solve F - mu S X = 0 for decreasing mu,
+//    each from the last, then mu = 0; S X are zero-rest-length springs on every coupling of
+//    the tangent (an isotropic pre-tension). It removes the zero-stiffness mechanism of a
+//    flat membrane at rest length and of edge midpoints whose fibre family is slack
+//    (DESIGN.md: "start from pre-tension or a good guess"), and it is removed again;
 // and where Newton still fails at the smallest load step, dynamic relaxation (kinetic
 // damping) at that load, after which Newton resumes.
 //
 // Convergence: ||F||_2 <= tolerance * f_ref + force_tolerance, with f_ref the largest
-// ||F_m||_2 over the force models at the current state (the size of the forces in balance).
+// ||F_m||_2 over the force models at the current state (the size of the forces in balance),
+// or ||F||_2 at the round-off floor 64 eps || |K| |X| || (stiff tethers in absolute
+// coordinates cancel large terms).
 
 #include "forces/force_sum.hpp"
 #include "statics/linear_solve.hpp"
@@ -30,10 +32,9 @@ struct StaticOptions {
   double first_step = 0.1;         // first load step, as a fraction of t_end
   double min_step = 1e-4;          // smallest load step (fraction) before dynamic relaxation
   double max_step = 0.5;           // largest load step (fraction)
-  int max_newton_iterations = 30;  // per load step
+  int max_newton_iterations = 40;  // per load step (and per continuation step)
   double tolerance = 1e-9;         // relative residual
   double force_tolerance = 0.0;    // absolute residual [N], added to the relative one
-  double shift = 0.0;              // smallest shift mu (0: pure Newton near equilibrium)
   LinearSolver linear_solver = LinearSolver::sparse_lu;
   bool dynamic_relaxation = true;  // fall back to it where Newton fails
   int max_relaxation_iterations = 20000;  // per fallback
@@ -45,7 +46,7 @@ struct LoadStepLog {
   int iterations = 0;      // Newton iterations (or relaxation iterations)
   double residual = 0.0;   // ||F||_2 at the end [N]
   bool converged = false;
-  std::string method;      // "newton", "relaxation" or "newton after relaxation"
+  std::string method;      // "newton", "newton with pre-tension", "relaxation", ...
 };
 
 struct StaticResult {

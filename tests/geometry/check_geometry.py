@@ -67,12 +67,12 @@ CASES = {
                          gap=1.5, H=40.0 / 64,
                          gap_pairs=[("leaflet_1", "leaflet_2"), ("leaflet_2", "leaflet_3"),
                                     ("leaflet_1", "leaflet_3")]),
-    # the dynamic examples: gap 2.5 mm, H = 80 mm / 64
+    # the dynamic examples: gap 2.5 mm, H = 80 mm / 72
     "aortic_valve_dynamic": dict(geo="aortic_valve.geo", set={"mesh_size": 1.2, "gap": 2.5},
                                  surfaces=["leaflet_1", "leaflet_2", "leaflet_3"],
                                  curves=["frame", "free_edge_1", "free_edge_2", "free_edge_3"],
                                  points=[], config=f"{EX}/aortic/fibregen_valve.json",
-                                 tethered=["frame"], normals="up", gap=2.5, H=80.0 / 64,
+                                 tethered=["frame"], normals="up", gap=2.5, H=80.0 / 72,
                                  gap_pairs=[("leaflet_1", "leaflet_2"), ("leaflet_2", "leaflet_3"),
                                             ("leaflet_1", "leaflet_3")]),
     "mitral_valve": dict(geo="mitral_valve.geo", set={"mesh_size": 1.0},
@@ -92,7 +92,7 @@ CASES = {
                                  points=["papillary_1", "papillary_2"],
                                  config=f"{EX}/mitral/fibregen_valve.json",
                                  tethered=["annulus", "posts", "papillary_1", "papillary_2"],
-                                 normals="up", chords=4, gap=2.5, H=80.0 / 64,
+                                 normals="up", chords=4, gap=2.5, H=80.0 / 72,
                                  gap_pairs=[("anterior", "posterior")]),
     # the chord count is a parameter: 3 anterior + 1 posterior, papillary points moved
     "mitral_valve_3_1": dict(geo="mitral_valve.geo",

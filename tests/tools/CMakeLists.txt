@@ -3,3 +3,8 @@
 ib_add_test(NAME test_ibpost_cli SOURCES test_ibpost_cli.cpp LIBS fg::network VTK::IOXML nlohmann_json::nlohmann_json)
 target_compile_definitions(test_ibpost_cli PRIVATE IBPOST_EXE="$<TARGET_FILE:ibpost>")
 add_dependencies(test_ibpost_cli ibpost)
+# fibregen (issue 3)
+ib_add_test(NAME test_fibregen_cli SOURCES test_fibregen_cli.cpp LIBS fg::network)
+target_compile_definitions(test_fibregen_cli PRIVATE FIBREGEN_EXE="$<TARGET_FILE:fibregen>")
+add_dependencies(test_fibregen_cli fibregen)
+# end fibregen (issue 3)

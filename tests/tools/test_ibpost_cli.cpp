@@ -78,7 +78,9 @@ class IbpostCli : public ::testing::Test {
         << "time,dp_valve,flow,orifice_area\n0,1000,0,0\n0.05,500,1e-5,1e-5\n0.1,100,4e-5,4e-5\n"
            "0.15,50,2e-5,2e-5\n0.2,-200,0,0\n";
   }
-  void TearDown() override { fs::remove_all(root); }
+  void TearDown() override {
+    if (!std::getenv("IBPOST_TEST_KEEP")) fs::remove_all(root);  // keep for a look at the files
+  }
 
   void write_snapshot(const fs::path& file) {
     vtkNew<vtkImageData> image;
@@ -225,7 +227,9 @@ TEST_F(IbpostCli, Pictures) {
   for (const char* png : {"probes.png", "valve_principal_green_strain.png", "valve_fibre_strain.png", "fluid_slice.png"}) {
     const fs::path p = results / "post" / "plots" / png;
     EXPECT_TRUE(fs::is_regular_file(p)) << png << "\n" << r.output;
-    if (fs::is_regular_file(p)) EXPECT_GT(fs::file_size(p), 5000u) << png;
+    if (fs::is_regular_file(p)) {
+      EXPECT_GT(fs::file_size(p), 5000u) << png;
+    }
   }
   EXPECT_FALSE(fs::exists(results / "post" / ".plotdata"));
   EXPECT_EQ(r.output.find("warn"), std::string::npos) << r.output;

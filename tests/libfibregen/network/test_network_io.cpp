@@ -200,6 +200,21 @@ TEST_F(NetworkIo, ReadsTheDocumentedExample) {
   EXPECT_NEAR(sum, 2 * 5.4e6 * 1e-4 * 1e-6, 1e-15);
 }
 
+// docs/network-format.md shows the example as the writer lays it out; keep the two in step.
+TEST_F(NetworkIo, DocumentedExampleIsTheWritersOutput) {
+  std::ifstream in(fs::path(IB_SOURCE_DIR) / "docs" / "network-format.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), {});
+  const auto begin = doc.find("```json\n");
+  ASSERT_NE(begin, std::string::npos);
+  const auto end = doc.find("```", begin + 8);
+  const std::string documented = doc.substr(begin + 8, end - begin - 8);
+  write_text(file("doc.json"), documented);
+  write_network(file("net.json"), read_network(file("doc.json")));
+  std::ifstream written(file("net.json"));
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(written)), {}), documented);
+  EXPECT_EQ(json::parse(documented), example_network());
+}
+
 TEST_F(NetworkIo, JsonRoundTripIsBitExact) {
   const Network net = awkward_network();
   write_network(file("net.json"), net);

@@ -76,10 +76,10 @@ TEST(CheckpointIo, TruncatedDamagedAndForeignFilesAreRefused) {
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
     }
   };
-  expect_refused("truncated.bin", bytes.substr(0, bytes.size() / 2), "truncated");
+  expect_refused("truncated.bin", bytes.substr(0, bytes.size() / 2), "is truncated or damaged");
   auto flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x10;
-  expect_refused("damaged.bin", flipped, "damaged");
+  expect_refused("damaged.bin", flipped, "hash mismatch");
   expect_refused("foreign.bin", "IBFRAME1" + bytes.substr(8), "not a checkpoint");
   EXPECT_THROW(ib::read_checkpoint(dir / "absent.bin"), fg::InputError);
 }

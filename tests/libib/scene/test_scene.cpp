@@ -5,6 +5,7 @@
 
 #include "network/input_error.hpp"
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -61,7 +62,9 @@ class SceneTest : public ::testing::Test {
     ASSERT_FALSE(msg.empty()) << "no error for " << key;
     EXPECT_NE(msg.find("scene.json"), std::string::npos) << msg;
     EXPECT_NE(msg.find(key), std::string::npos) << msg;
-    if (!what.empty()) EXPECT_NE(msg.find(what), std::string::npos) << msg;
+    if (!what.empty()) {
+      EXPECT_NE(msg.find(what), std::string::npos) << msg;
+    }
   }
 
   fs::path dir;

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace {
 
@@ -67,7 +68,9 @@ TEST(StaticSolver, ClampedCircleAgainstTheAxisymmetricReference) {
   for (const int nr : {4, 8, 16}) {
     MembraneCase c = ib::test::clamped_circle(a, nr, 4 * nr);
     const auto t0 = std::chrono::steady_clock::now();
-    const ib::StaticResult r = ib::solve_static(c.forces, c.q.net.points);
+    ib::StaticOptions o;
+    if (std::getenv("IB_LDLT")) o.linear_solver = ib::LinearSolver::ldlt_symmetric_part;
+    const ib::StaticResult r = ib::solve_static(c.forces, c.q.net.points, o);
     const double time = seconds_since(t0);
     if (!r.converged) print_log(r);
     ASSERT_TRUE(r.converged);

@@ -1,0 +1,154 @@
+// One mesh of each input kind (tests/data/meshes/, written by make_test_meshes.py):
+// .msh 2.2 and 4.1, .geo, .step, .iges, .stl, .obj; and the importer's errors.
+#include "mesh/read_mesh.hpp"
+
+#include "element/quad_reconstruction.hpp"
+#include "network/input_error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace fg {
+namespace {
+
+const std::filesystem::path data = IB_SOURCE_DIR "/tests/data/meshes";
+
+double total_area(const QuadMesh& m) {
+  double a = 0;
+  for (MeshIndex q = 0; q < m.num_quads(); ++q) a += quad_vector_area(quad_corners(m, q)).norm();
+  return a;
+}
+
+const CurveGroup* curve(const QuadMesh& m, const std::string& name) {
+  for (const auto& c : m.curves)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+void expect_leaflet_chord(const QuadMesh& m) {
+  EXPECT_EQ(m.num_nodes(), 11);
+  EXPECT_EQ(m.num_quads(), 4);
+  ASSERT_EQ(m.surface_names, std::vector<std::string>{"leaflet"});
+  EXPECT_NEAR(total_area(m), 4e-6, 1e-20);  // 2 mm x 2 mm in metres
+  ASSERT_NE(curve(m, "chord_1"), nullptr);
+  EXPECT_EQ(curve(m, "chord_1")->lines.size(), 4u);
+  ASSERT_NE(curve(m, "annulus"), nullptr);
+  EXPECT_EQ(curve(m, "annulus")->lines.size(), 2u);
+  ASSERT_EQ(m.points.size(), 1u);
+  EXPECT_EQ(m.points[0].name, "papillary_1");
+  ASSERT_EQ(m.points[0].nodes.size(), 1u);
+  EXPECT_LT((m.nodes.col(m.points[0].nodes[0]) - Eigen::Vector3d(1e-3, 2e-3, -2e-3)).norm(), 1e-18);
+}
+
+TEST(ReadMesh, Msh22And41GiveTheSameMesh) {
+  std::vector<std::string> warnings;
+  const QuadMesh a = read_mesh(data / "leaflet_chord_22.msh", {1e-3, 0}, warnings);
+  const QuadMesh b = read_mesh(data / "leaflet_chord_41.msh", {1e-3, 0}, warnings);
+  expect_leaflet_chord(a);
+  expect_leaflet_chord(b);
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(ReadMesh, GeoIsMeshedIntoQuadsAtTheMeshSize) {
+  std::vector<std::string> warnings;
+  const QuadMesh coarse = read_mesh(data / "rectangle.geo", {1e-3, 0.5}, warnings);
+  const QuadMesh fine = read_mesh(data / "rectangle.geo", {1e-3, 0.25}, warnings);
+  std::printf(".geo: %lld quads at mesh_size 0.5, %lld at 0.25\n", static_cast<long long>(coarse.num_quads()),
+              static_cast<long long>(fine.num_quads()));
+  EXPECT_NEAR(total_area(coarse), 2e-6, 1e-15);
+  EXPECT_NEAR(total_area(fine), 2e-6, 1e-15);
+  EXPECT_GT(fine.num_quads(), 2 * coarse.num_quads());
+  EXPECT_EQ(coarse.surface_names, std::vector<std::string>{"membrane"});
+  ASSERT_NE(curve(coarse, "rim"), nullptr);
+  double rim = 0;
+  for (const auto& l : curve(coarse, "rim")->lines) rim += (coarse.nodes.col(l[0]) - coarse.nodes.col(l[1])).norm();
+  EXPECT_NEAR(rim, 6e-3, 1e-15);
+  EXPECT_TRUE(warnings.empty());  // all quads, no triangles
+}
+
+TEST(ReadMesh, StepIsImportedAndMeshed) {
+  std::vector<std::string> warnings;
+  const QuadMesh m = read_mesh(data / "rectangle.step", {1e-3, 0.5}, warnings);
+  EXPECT_GT(m.num_quads(), 0);
+  EXPECT_NEAR(total_area(m), 2e-6, 1e-15);
+  EXPECT_EQ(m.surface_names, std::vector<std::string>{""});  // no physical groups: one unnamed surface
+}
+
+TEST(ReadMesh, IgesIsImportedAndMeshed) {
+  // patch.igs: one bilinear B-spline patch with control points spanning 2 x 1 file units.
+  // OpenCASCADE 7.6 (through gmsh 4.8) returns it scaled by 25.4, as if in inches, whatever the
+  // file's unit flag says (tried MM, IN and M: same result), so the test checks the shape
+  // (2:1, flat, all quads) and reports the scale rather than assuming one.
+  std::vector<std::string> warnings;
+  const QuadMesh m = read_mesh(data / "patch.igs", {1.0, 5.0}, warnings);
+  const Eigen::Vector3d extent = m.nodes.rowwise().maxCoeff() - m.nodes.rowwise().minCoeff();
+  std::printf(".igs: %lld quads, extent %.6g x %.6g x %.3g (file units 2 x 1)\n", static_cast<long long>(m.num_quads()),
+              extent.x(), extent.y(), extent.z());
+  EXPECT_GT(m.num_quads(), 0);
+  EXPECT_NEAR(extent.x() / extent.y(), 2.0, 1e-9);
+  EXPECT_NEAR(extent.z(), 0.0, 1e-12);
+  EXPECT_NEAR(total_area(m), extent.x() * extent.y(), 1e-9 * extent.x() * extent.y());
+}
+
+TEST(ReadMesh, StlTrianglesAreSplitWithAWarning) {
+  std::vector<std::string> warnings;
+  const QuadMesh m = read_mesh(data / "square.stl", {1e-3, 0}, warnings);
+  EXPECT_EQ(m.num_quads(), 6);
+  EXPECT_NEAR(total_area(m), 1e-6, 1e-20);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("2 triangles split into three quads each"), std::string::npos) << warnings[0];
+  EXPECT_EQ(m.surface_names, std::vector<std::string>{"square"});  // the STL solid's name
+}
+
+TEST(ReadMesh, ObjObjectNamesAreSurfaces) {
+  std::vector<std::string> warnings;
+  const QuadMesh m = read_mesh(data / "two_leaflets.obj", {1.0, 0}, warnings);
+  EXPECT_EQ(m.num_quads(), 3);
+  ASSERT_EQ(m.surface_names.size(), 2u);
+  EXPECT_EQ(m.surface_names[0], "anterior");
+  EXPECT_EQ(m.surface_names[1], "posterior");
+  EXPECT_EQ(m.quad_surface, (std::vector<int>{0, 0, 1}));
+  EXPECT_NEAR(total_area(m), 3.0, 1e-14);
+  EXPECT_TRUE(warnings.empty());
+}
+
+std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / ("fibregen_test_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+void expect_read_error(const std::filesystem::path& file, const std::string& needle, MeshImportOptions o = {}) {
+  std::vector<std::string> warnings;
+  try {
+    read_mesh(file, o, warnings);
+    ADD_FAILURE() << file << " was read; expected an error naming " << needle;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReadMesh, ErrorsNameTheFileAndTheProblem) {
+  expect_read_error(data / "missing.msh", "no such mesh file");
+  // A 9-node quadrangle (gmsh type 10).
+  expect_read_error(write_temp("quad9.msh",
+                               "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n9\n1 0 0 0\n2 2 0 0\n3 2 2 0\n4 0 2 0\n"
+                               "5 1 0 0\n6 2 1 0\n7 1 2 0\n8 0 1 0\n9 1 1 0\n$EndNodes\n$Elements\n1\n"
+                               "1 10 2 1 1 1 2 3 4 5 6 7 8 9\n$EndElements\n"),
+                    "Quadrilateral 9");
+  expect_read_error(write_temp("garbage.msh", "this is not a mesh\n"), "garbage.msh");
+  expect_read_error(write_temp("pentagon.obj", "v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\nf 1 2 3 4 5\n"),
+                    "5-vertex polygon");
+  expect_read_error(data / "rectangle.step", "needs \"mesh_size\"");
+  expect_read_error(write_temp("lines_only.msh",
+                               "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n2\n1 0 0 0\n2 1 0 0\n$EndNodes\n"
+                               "$Elements\n1\n1 1 2 1 1 1 2\n$EndElements\n"),
+                    "no surface elements");
+}
+
+}  // namespace
+}  // namespace fg
