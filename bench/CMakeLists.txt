@@ -12,3 +12,7 @@ target_link_libraries(bench_step PRIVATE ib::forces)
 # ibpost (issue 5): one 1e6-element frame processed and written.
 add_executable(bench_ibpost bench_ibpost.cpp)
 target_link_libraries(bench_ibpost PRIVATE fg::post benchmark::benchmark ib_warnings)
+
+# fibregen (issue 3): import, checks, build, hash and CBOR write of a 1e6-quad .msh.
+add_executable(bench_fibregen bench_fibregen.cpp)
+target_link_libraries(bench_fibregen PRIVATE fg::fibregen benchmark::benchmark fmt::fmt ib_warnings)

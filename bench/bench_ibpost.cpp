@@ -58,6 +58,7 @@ void elements_counter(benchmark::State& state) {
 void BM_element_fields(benchmark::State& state) {
   Case& c = the_case();
   fg::ElementFields f;
+  if (state.range(0) == 1) fg::compute_element_fields(c.model, c.X, f);  // warm: a later frame
   for (auto _ : state) {
     if (state.range(0) == 0) f = fg::ElementFields();  // fresh memory (first frame)
     fg::compute_element_fields(c.model, c.X, f);
@@ -107,6 +108,8 @@ void BM_frame_processed_and_written(benchmark::State& state) {
   const auto comp = state.range(0) ? fg::VtkCompression::lz4 : fg::VtkCompression::none;
   fg::ElementFields f;  // reused from frame to frame, as ibpost does
   fg::SegmentFields s;
+  fg::compute_element_fields(c.model, c.X, f);  // warm: the steady state of a series
+  fg::compute_segment_fields(c.model, c.X, s);
   for (auto _ : state) {
     fg::compute_element_fields(c.model, c.X, f);
     fg::compute_segment_fields(c.model, c.X, s);

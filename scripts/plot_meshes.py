@@ -138,7 +138,7 @@ def draw(mesh: msh41.Mesh, spec: dict, path: str, parts: list | None = None) -> 
                  f"{len(teth)} tethered fibre points (black), {len(pap)} papillary points",
                  fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return {"quads": nquads, "chords": len(chord_names), "tethered": len(teth)}
 

@@ -23,9 +23,24 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <filesystem>
 
 namespace {
+
+// Seconds since the previous call: each stage reports its own time.
+class StageTimer {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 struct Options {
   std::filesystem::path mesh, config, output, ibamr, vtk;
@@ -38,16 +53,23 @@ void log_all(const std::vector<std::string>& warnings) {
 }
 
 void run(const Options& o) {
+  StageTimer timer;
   const fg::FibregenConfig config = fg::read_fibregen_config(o.config);
   std::vector<std::string> warnings;
   const fg::MeshImportOptions import{fg::metres_per_unit(config.unit), config.mesh_size};
   fg::QuadMesh mesh = fg::read_mesh(o.mesh, import, warnings);
-  spdlog::info("{}: {} nodes, {} quads, {} surfaces, {} curves, {} point groups", o.mesh.string(), mesh.num_nodes(),
-               mesh.num_quads(), mesh.surface_names.size(), mesh.curves.size(), mesh.points.size());
+  spdlog::info("{}: {} nodes, {} quads, {} surfaces, {} curves, {} point groups (read in {:.2f} s)", o.mesh.string(),
+               mesh.num_nodes(), mesh.num_quads(), mesh.surface_names.size(), mesh.curves.size(), mesh.points.size(),
+               timer.lap());
   fg::check_and_repair_mesh(mesh, o.mesh.string(), warnings);
+  const double check_s = timer.lap();
   fg::Network network = fg::build_network(mesh, config, warnings);
+  const double build_s = timer.lap();
   network.source = fg::make_network_source(o.mesh, config);
+  const double hash_s = timer.lap();
   fg::validate_network(network, o.output.string());
+  spdlog::info("mesh checks {:.2f} s, network built in {:.2f} s, mesh hashed in {:.2f} s, validated in {:.2f} s",
+               check_s, build_s, hash_s, timer.lap());
   log_all(warnings);
 
   if (o.grid_spacing > 0) {
@@ -65,11 +87,13 @@ void run(const Options& o) {
     }
   }
 
+  timer.lap();
   fg::write_network(o.output, network);
+  const double write_s = timer.lap();
   if (!o.ibamr.empty()) fg::write_ibamr_structure(o.ibamr, network);
   if (!o.vtk.empty()) fg::write_network_vtp(o.vtk, network);
   for (const auto& line : fg::summary_lines(network, fg::summarize_network(network))) spdlog::info("{}", line);
-  spdlog::info("wrote {}", o.output.string());
+  spdlog::info("wrote {} in {:.2f} s", o.output.string(), write_s);
 }
 
 }  // namespace

@@ -100,7 +100,7 @@ def main() -> int:
         with open(path, "w") as fh:
             fh.write("time_s,flow_l_per_min\n")
             for ti, fi in zip(t, f):
-                fh.write(f"{ti:.3f},{fi:.4f}\n")
+                fh.write(f"{ti:.6g},{fi:.4f}\n")
         mins, maxs = local_extrema(f)
         got = np.trapz(f, t) / period
         print(f"{path}: period {period:.4f} s, mean {got:.4f} L/min (setting {mean:.2f}), "

@@ -14,7 +14,7 @@ namespace {
 
 std::string node_at(const QuadMesh& mesh, MeshIndex n) {
   const auto x = mesh.nodes.col(n);
-  return fmt::format("node {} at ({:.6g}, {:.6g}, {:.6g})", n, x[0], x[1], x[2]);
+  return fmt::format("node {} at ({:.6g}, {:.6g}, {:.6g}) m", n, x[0], x[1], x[2]);
 }
 
 std::string quad_description(const QuadMesh& mesh, MeshIndex q) {
@@ -24,16 +24,20 @@ std::string quad_description(const QuadMesh& mesh, MeshIndex q) {
   return s + ")";
 }
 
-// Sort along x, then compare neighbours within the tolerance: O(N log N), and with a tiny
-// tolerance the windows hold one or two nodes.
+// Sort the nodes along a generic direction d, then compare neighbours whose projections lie
+// within the tolerance: O(N log N). Along a coordinate axis a structured grid would put whole
+// rows of nodes into one window (O(N^1.5)); along d, distinct nodes rarely project closer
+// than the tolerance.
 MeshIndex merge_duplicate_nodes(QuadMesh& mesh) {
   const MeshIndex n = mesh.num_nodes();
   if (n == 0) return 0;
   const double diagonal = (mesh.nodes.rowwise().maxCoeff() - mesh.nodes.rowwise().minCoeff()).norm();
   const double tol = 1e-9 * diagonal;
+  const Eigen::Vector3d d = Eigen::Vector3d(1.0, 0.6180339887498949, 0.3819660112501051).normalized();
+  const Eigen::VectorXd projection = mesh.nodes.transpose() * d;
   std::vector<MeshIndex> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), MeshIndex{0});
-  std::sort(order.begin(), order.end(), [&](MeshIndex a, MeshIndex b) { return mesh.nodes(0, a) < mesh.nodes(0, b); });
+  std::sort(order.begin(), order.end(), [&](MeshIndex a, MeshIndex b) { return projection[a] < projection[b]; });
   std::vector<MeshIndex> target(static_cast<std::size_t>(n));
   std::iota(target.begin(), target.end(), MeshIndex{0});
   MeshIndex merged = 0;
@@ -43,7 +47,7 @@ MeshIndex merge_duplicate_nodes(QuadMesh& mesh) {
   };
   for (std::size_t i = 0; i < order.size(); ++i) {
     const MeshIndex a = order[i];
-    for (std::size_t j = i + 1; j < order.size() && mesh.nodes(0, order[j]) - mesh.nodes(0, a) <= tol; ++j) {
+    for (std::size_t j = i + 1; j < order.size() && projection[order[j]] - projection[a] <= tol; ++j) {
       const MeshIndex b = order[j];
       if ((mesh.nodes.col(a) - mesh.nodes.col(b)).norm() > tol) continue;
       // Union of the two clusters, rooted at the smallest index.

@@ -1,6 +1,5 @@
 #include "checks/network_summary.hpp"
 
-#include "build/segment_owner.hpp"
 
 #include <fmt/format.h>
 
@@ -8,6 +7,23 @@
 #include <limits>
 
 namespace fg {
+namespace {
+
+// The owner of one segment, without segment_owners' table over all of them.
+std::string owner_of(const Network& network, Index segment) {
+  for (const Chord& c : network.chords)
+    if (std::find(c.segments.begin(), c.segments.end(), segment) != c.segments.end())
+      return fmt::format("chord '{}'", c.name);
+  const Segment& g = network.segments[static_cast<std::size_t>(segment)];
+  for (const Element& e : network.elements) {
+    const bool has_i = std::find(e.points.begin(), e.points.end(), g.i) != e.points.end();
+    const bool has_j = std::find(e.points.begin(), e.points.end(), g.j) != e.points.end();
+    if (has_i && has_j) return fmt::format("region '{}'", network.regions[static_cast<std::size_t>(e.region)].name);
+  }
+  return "no region";
+}
+
+}  // namespace
 
 NetworkSummary summarize_network(const Network& network) {
   NetworkSummary s;
@@ -30,10 +46,7 @@ NetworkSummary summarize_network(const Network& network) {
         s.stiffest_segment = static_cast<Index>(k);
       }
     }
-    const SegmentOwner o = segment_owners(network)[static_cast<std::size_t>(s.stiffest_segment)];
-    s.stiffest_owner = o.chord >= 0   ? fmt::format("chord '{}'", network.chords[static_cast<std::size_t>(o.chord)].name)
-                       : o.region >= 0 ? fmt::format("region '{}'", network.regions[static_cast<std::size_t>(o.region)].name)
-                                       : std::string("no region");
+    s.stiffest_owner = owner_of(network, s.stiffest_segment);
   }
   for (const Tether& t : network.tethers) s.max_tether_stiffness = std::max(s.max_tether_stiffness, t.stiffness);
   return s;

@@ -17,20 +17,19 @@ class EdgeMap {
  public:
   explicit EdgeMap(std::size_t expected_edges = 16) {
     const std::size_t capacity = std::bit_ceil(2 * expected_edges + 16);
-    keys_.assign(capacity, empty_key);
-    values_.resize(capacity);
+    slots_.assign(capacity, Slot{});
     shift_ = 64 - std::countr_zero(capacity);
   }
 
   // The value stored for {a, b}, inserting `value` if the edge is new; .second says whether it was.
   std::pair<MeshIndex, bool> try_emplace(MeshIndex a, MeshIndex b, MeshIndex value) {
-    if (2 * (size_ + 1) > keys_.size()) grow();
+    if (2 * (size_ + 1) > slots_.size()) grow();
     const std::uint64_t key = key_of(a, b);
-    for (std::size_t slot = slot_of(key);; slot = (slot + 1) & (keys_.size() - 1)) {
-      if (keys_[slot] == key) return {values_[slot], false};
-      if (keys_[slot] == empty_key) {
-        keys_[slot] = key;
-        values_[slot] = value;
+    for (std::size_t slot = slot_of(key);; slot = (slot + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[slot];
+      if (s.key == key) return {s.value, false};
+      if (s.key == empty_key) {
+        s = {key, value};
         ++size_;
         return {value, true};
       }
@@ -40,9 +39,10 @@ class EdgeMap {
   // The value for {a, b}, or -1 if absent.
   MeshIndex find(MeshIndex a, MeshIndex b) const {
     const std::uint64_t key = key_of(a, b);
-    for (std::size_t slot = slot_of(key);; slot = (slot + 1) & (keys_.size() - 1)) {
-      if (keys_[slot] == key) return values_[slot];
-      if (keys_[slot] == empty_key) return -1;
+    for (std::size_t slot = slot_of(key);; slot = (slot + 1) & (slots_.size() - 1)) {
+      const Slot& s = slots_[slot];
+      if (s.key == key) return s.value;
+      if (s.key == empty_key) return -1;
     }
   }
 
@@ -59,24 +59,23 @@ class EdgeMap {
     return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
   }
   void grow() {
-    std::vector<std::uint64_t> keys = std::move(keys_);
-    std::vector<MeshIndex> values = std::move(values_);
-    keys_.assign(2 * keys.size(), empty_key);
-    values_.resize(2 * keys.size());
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(2 * old.size(), Slot{});
     --shift_;
-    size_ = 0;
-    for (std::size_t k = 0; k < keys.size(); ++k) {
-      if (keys[k] == empty_key) continue;
-      std::size_t slot = slot_of(keys[k]);
-      while (keys_[slot] != empty_key) slot = (slot + 1) & (keys_.size() - 1);
-      keys_[slot] = keys[k];
-      values_[slot] = values[k];
-      ++size_;
+    for (const Slot& s : old) {
+      if (s.key == empty_key) continue;
+      std::size_t slot = slot_of(s.key);
+      while (slots_[slot].key != empty_key) slot = (slot + 1) & (slots_.size() - 1);
+      slots_[slot] = s;
     }
   }
 
-  std::vector<std::uint64_t> keys_;
-  std::vector<MeshIndex> values_;
+  // Key and value side by side: one cache miss per probe.
+  struct Slot {
+    std::uint64_t key = empty_key;
+    MeshIndex value = 0;
+  };
+  std::vector<Slot> slots_;
   int shift_ = 0;
   std::size_t size_ = 0;
 };

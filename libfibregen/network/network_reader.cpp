@@ -367,6 +367,7 @@ class SubtreeBuilder {
   void value(json v) { add(std::move(v)); }
   void close() { stack_.pop_back(); }
   bool done() const { return stack_.empty(); }
+  std::size_t depth() const { return stack_.size(); }
   std::string text() const { return root_.dump(); }
 
  private:
@@ -452,6 +453,7 @@ class NetworkSax {
   }
 
  private:
+  static constexpr std::size_t max_depth = 256;
   static constexpr int no_field = -1;
   static constexpr int unknown_field = -2;
 
@@ -591,6 +593,10 @@ class NetworkSax {
   }
 
   bool open(bool is_array, std::size_t n) {
+    // nlohmann's CBOR reader recurses per nesting level: stop a hostile file before the
+    // call stack overflows. Version 1 nests 4 levels; configs and extra fields a few more.
+    if (stack_.size() + config_.depth() > max_depth)
+      fail(value_path(), fmt::format("nested more than {} levels deep", max_depth));
     const Ctx here = stack_.back().ctx;
     if (here == Ctx::config) {
       config_.open(is_array ? json::array() : json::object());

@@ -97,6 +97,12 @@ std::vector<NamedField> scalar_fields(const ElementFields& f) {
           {"segment_cb3_stretch", "-", &f.segment_stretch[3]}};
 }
 
+std::vector<NamedField> surface_fields(const ElementFields& f) {
+  auto all = scalar_fields(f);
+  all.resize(all.size() - 4);  // the segment stretches are in the fibres file, per segment
+  return all;
+}
+
 void compute_segment_fields(const PostModel& model, const Eigen::Matrix3Xd& X, SegmentFields& f) {
   const Network& net = *model.network;
   const std::size_t n = net.segments.size();

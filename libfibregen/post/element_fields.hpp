@@ -45,6 +45,8 @@ struct NamedField {
   const std::vector<double>* values;
 };
 std::vector<NamedField> scalar_fields(const ElementFields& f);
+// scalar_fields() less the four segment stretches (fibres.vtp has them per segment).
+std::vector<NamedField> surface_fields(const ElementFields& f);
 
 // X: 3 x #points, the positions of the frame (same point count as the network). The
 // overloads with an output argument reuse its memory from frame to frame: at 1e6 elements,

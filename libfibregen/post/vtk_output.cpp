@@ -6,8 +6,9 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkDoubleArray.h>
-#include <vtkIdTypeArray.h>
+#include <vtkFloatArray.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkTypeInt64Array.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -19,35 +20,64 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
 #include <stdexcept>
 
 namespace fg {
 namespace {
 
-// A VTK view of our memory: no copy (save = 1: VTK does not free it). The writer only reads.
-vtkNew<vtkDoubleArray> wrap(const char* name, const double* data, vtkIdType tuples, int components) {
-  vtkNew<vtkDoubleArray> a;
+// The .vtp files are for looking at: float32 values (7 digits; elements.csv and
+// summary.json keep full double precision) halve the bytes, which at 1e6 elements are most
+// of the cost of a frame.
+vtkNew<vtkFloatArray> as_float(const char* name, const double* data, vtkIdType tuples, int components) {
+  vtkNew<vtkFloatArray> a;
   a->SetName(name);
   a->SetNumberOfComponents(components);
-  a->SetArray(const_cast<double*>(data), tuples * components, 1);
+  a->SetNumberOfTuples(tuples);
+  float* out = a->GetPointer(0);
+  const vtkIdType n = tuples * components;
+  for (vtkIdType k = 0; k < n; ++k) out[k] = static_cast<float>(data[k]);
   return a;
 }
 
-vtkNew<vtkCellArray> cells(vtkIdType count, vtkIdType points_per_cell,
-                           const std::vector<vtkIdType>* connectivity) {
-  vtkNew<vtkIdTypeArray> offsets, conn;
-  offsets->SetNumberOfValues(count + 1);
-  for (vtkIdType k = 0; k <= count; ++k) offsets->SetValue(k, k * points_per_cell);
-  if (connectivity) {
-    conn->SetNumberOfValues(static_cast<vtkIdType>(connectivity->size()));
-    std::copy(connectivity->begin(), connectivity->end(), conn->GetPointer(0));
-  } else {
-    conn->SetNumberOfValues(count * points_per_cell);
-    for (vtkIdType k = 0; k < count * points_per_cell; ++k) conn->SetValue(k, k);
-  }
+vtkNew<vtkIntArray> int_array(const char* name, vtkIdType n) {
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->SetNumberOfValues(n);
+  return a;
+}
+
+// Cells of `points_per_cell` points each, connectivity conn(k) for k < count * points_per_cell,
+// stored with 32-bit indices when they fit (half the bytes of VTK's default 64-bit ids).
+template <class Conn>
+vtkNew<vtkCellArray> cells(vtkIdType count, vtkIdType points_per_cell, vtkIdType num_points, Conn conn) {
   vtkNew<vtkCellArray> c;
-  c->SetData(offsets, conn);
+  const vtkIdType total = count * points_per_cell;
+  auto fill = [&](auto& offsets, auto& connectivity) {
+    offsets->SetNumberOfValues(count + 1);
+    connectivity->SetNumberOfValues(total);
+    auto* o = offsets->GetPointer(0);
+    auto* x = connectivity->GetPointer(0);
+    for (vtkIdType k = 0; k <= count; ++k) o[k] = static_cast<std::remove_pointer_t<decltype(o)>>(k * points_per_cell);
+    for (vtkIdType k = 0; k < total; ++k) x[k] = static_cast<std::remove_pointer_t<decltype(x)>>(conn(k));
+    c->SetData(offsets, connectivity);
+  };
+  if (total < std::numeric_limits<std::int32_t>::max() && num_points < std::numeric_limits<std::int32_t>::max()) {
+    vtkNew<vtkTypeInt32Array> offsets, connectivity;
+    fill(offsets, connectivity);
+  } else {
+    vtkNew<vtkTypeInt64Array> offsets, connectivity;
+    fill(offsets, connectivity);
+  }
   return c;
+}
+
+vtkNew<vtkPoints> float_points(const double* xyz, vtkIdType n) {
+  vtkNew<vtkPoints> p;
+  p->SetData(as_float("points", xyz, n, 3));
+  return p;
 }
 
 void write_polydata(const std::filesystem::path& file, vtkPolyData* data, VtkCompression compression) {
@@ -75,24 +105,19 @@ void write_polydata(const std::filesystem::path& file, vtkPolyData* data, VtkCom
 void write_surface_vtp(const std::filesystem::path& file, const Network& net,
                        const ElementFields& f, VtkCompression compression) {
   const auto n = static_cast<vtkIdType>(f.size());
+  const double* nodes = n ? f.nodes[0][0].data() : nullptr;
   vtkNew<vtkPolyData> poly;
-  vtkNew<vtkPoints> points;
-  points->SetData(wrap("points", f.nodes.empty() ? nullptr : f.nodes[0][0].data(), 4 * n, 3));
-  poly->SetPoints(points);
-  poly->SetPolys(cells(n, 4, nullptr));
+  poly->SetPoints(float_points(nodes, 4 * n));
+  poly->SetPolys(cells(n, 4, 4 * n, [](vtkIdType k) { return k; }));
 
   vtkCellData* cd = poly->GetCellData();
-  for (const NamedField& q : scalar_fields(f)) cd->AddArray(wrap(q.name, q.values->data(), n, 1));
+  for (const NamedField& q : surface_fields(f)) cd->AddArray(as_float(q.name, q.values->data(), n, 1));
   if (n > 0) {
-    cd->AddArray(wrap("normal", f.normal[0].data(), n, 3));
-    cd->AddArray(wrap("principal_direction", f.principal_direction[0].data(), n, 3));
-    cd->AddArray(wrap("green_strain", f.green_strain[0].data(), n, 6));
+    cd->AddArray(as_float("normal", f.normal[0].data(), n, 3));
+    cd->AddArray(as_float("principal_direction", f.principal_direction[0].data(), n, 3));
+    cd->AddArray(as_float("green_strain", f.green_strain[0].data(), n, 6));
   }
-  vtkNew<vtkIntArray> region, element;
-  region->SetName("region");
-  element->SetName("element");
-  region->SetNumberOfValues(n);
-  element->SetNumberOfValues(n);
+  auto region = int_array("region", n), element = int_array("element", n);
   for (vtkIdType k = 0; k < n; ++k) {
     region->SetValue(k, static_cast<int>(net.elements[k].region));
     element->SetValue(k, static_cast<int>(k));
@@ -101,7 +126,7 @@ void write_surface_vtp(const std::filesystem::path& file, const Network& net,
   cd->AddArray(element);
   cd->SetActiveScalars("principal_green_strain");
   if (n > 0) {
-    poly->GetPointData()->AddArray(wrap("displacement", f.displacement[0][0].data(), 4 * n, 3));
+    poly->GetPointData()->AddArray(as_float("displacement", f.displacement[0][0].data(), 4 * n, 3));
     poly->GetPointData()->SetActiveVectors("displacement");
   }
   write_polydata(file, poly, compression);
@@ -112,41 +137,31 @@ void write_fibres_vtp(const std::filesystem::path& file, const Network& net,
                       VtkCompression compression) {
   const auto ns = static_cast<vtkIdType>(net.segments.size());
   vtkNew<vtkPolyData> poly;
-  vtkNew<vtkPoints> points;
-  points->SetData(wrap("points", X.data(), X.cols(), 3));
-  poly->SetPoints(points);
-
-  std::vector<vtkIdType> conn(2 * ns);
-  for (vtkIdType k = 0; k < ns; ++k) {
-    conn[2 * k] = net.segments[k].i;
-    conn[2 * k + 1] = net.segments[k].j;
-  }
-  poly->SetLines(cells(ns, 2, &conn));
+  poly->SetPoints(float_points(X.data(), X.cols()));
+  poly->SetLines(cells(ns, 2, X.cols(), [&net](vtkIdType k) {
+    const Segment& s = net.segments[k / 2];
+    return k % 2 ? s.j : s.i;
+  }));
 
   vtkCellData* cd = poly->GetCellData();
-  cd->AddArray(wrap("stretch", f.stretch.data(), ns, 1));
-  cd->AddArray(wrap("force", f.force.data(), ns, 1));
-  cd->AddArray(wrap("stress", f.stress.data(), ns, 1));
-  vtkNew<vtkIntArray> kind, chord;
-  kind->SetName("kind");
-  chord->SetName("chord");
-  kind->SetNumberOfValues(ns);
-  chord->SetNumberOfValues(ns);
-  for (vtkIdType k = 0; k < ns; ++k) {
-    kind->SetValue(k, 0);
-    chord->SetValue(k, -1);
-  }
+  cd->AddArray(as_float("stretch", f.stretch.data(), ns, 1));
+  cd->AddArray(as_float("force", f.force.data(), ns, 1));
+  cd->AddArray(as_float("stress", f.stress.data(), ns, 1));
+  auto chord = int_array("chord", ns);  // -1: a leaflet segment
+  chord->FillValue(-1);
   for (std::size_t c = 0; c < net.chords.size(); ++c)
-    for (Index s : net.chords[c].segments) {
-      kind->SetValue(s, 1);
-      chord->SetValue(s, static_cast<int>(c));
-    }
-  cd->AddArray(kind);
+    for (Index s : net.chords[c].segments) chord->SetValue(s, static_cast<int>(c));
   cd->AddArray(chord);
   cd->SetActiveScalars("stretch");
 
-  const Eigen::Matrix3Xd u = X - net.points;
-  poly->GetPointData()->AddArray(wrap("displacement", u.data(), u.cols(), 3));
+  vtkNew<vtkFloatArray> u;
+  u->SetName("displacement");
+  u->SetNumberOfComponents(3);
+  u->SetNumberOfTuples(X.cols());
+  float* out = u->GetPointer(0);
+  for (Eigen::Index p = 0; p < X.cols(); ++p)
+    for (int d = 0; d < 3; ++d) out[3 * p + d] = static_cast<float>(X(d, p) - net.points(d, p));
+  poly->GetPointData()->AddArray(u);
   write_polydata(file, poly, compression);
 }
 

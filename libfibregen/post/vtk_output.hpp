@@ -13,16 +13,19 @@ namespace fg {
 
 enum class VtkCompression { none, lz4 };
 
+// Values are written as float32 (7 significant digits: the files are for looking at;
+// elements.csv and summary.json keep full double precision), indices as int32.
+//
 // The rebuilt quads as polygons, 4 points per element (neighbours are rebuilt independently
-// and share no nodes): every scalar_fields() quantity, normal, principal_direction,
+// and share no nodes): every surface_fields() quantity, normal, principal_direction,
 // green_strain (6 components xx yy zz xy yz xz), region and element id as cell data;
 // displacement as point data. Written atomically.
 void write_surface_vtp(const std::filesystem::path& file, const Network& network,
                        const ElementFields& fields, VtkCompression compression);
 
 // Every segment of the network as a line between the current points X: stretch, force,
-// stress (chords; 0 for leaflet segments), kind (0 leaflet, 1 chord) and chord index (-1 for
-// leaflet) as cell data; displacement X - X_network as point data. Written atomically.
+// stress (chords; 0 for leaflet segments) and chord index (-1 for a leaflet segment) as cell
+// data; displacement X - X_network as point data. Written atomically.
 void write_fibres_vtp(const std::filesystem::path& file, const Network& network,
                       const Eigen::Matrix3Xd& X, const SegmentFields& fields,
                       VtkCompression compression);

@@ -10,14 +10,69 @@ namespace ib {
 namespace {
 
 // Most points' x-stencils do not wrap around the periodic seam: their `support` nodes along
-// x are contiguous in memory, and the x-loop becomes a fixed-length contiguous loop that the
-// compiler unrolls and vectorises (bench_coupling measures the difference).
+// x are contiguous in memory, and each (y, z) row of the stencil becomes one fixed-size
+// Eigen array operation, which Eigen vectorises explicitly (GCC does not SLP-vectorise the
+// scalar loop). The test for contiguity is made once per point and selects one of two
+// instantiations (a test inside the row loop, or std::array accumulators, cost 2x:
+// docs/benchmarks.md). Wrapped points take the indexed scalar path.
+template <int S>
+using Row = Eigen::Array<double, S, 1>;
+
 template <int S>
 bool contiguous_x(const std::int32_t* idx) {
   return idx[S - 1] == idx[0] + (S - 1);
 }
 
-// out[NC p + m] = sum_{a,b,c} w_x[a] w_y[b] w_z[c] q_m(node) for the points [begin, end).
+// out[m] = sum_{a,b,c} w_x[a] w_y[b] w_z[c] q_m(node(a, b, c)), summed as
+// sum_a w_x[a] (sum_{b,c} w_y[b] w_z[c] q_m(a, b, c)).
+template <int S, int NC, bool Contiguous>
+void interpolate_point(const double* w, const std::int32_t* idx, const std::array<const double*, NC>& q,
+                       double* out) {
+  Row<S> acc[NC];
+  for (int m = 0; m < NC; ++m) acc[m].setZero();
+  for (int c = 0; c < S; ++c) {
+    const double wz = w[2 * S + c];
+    const std::int32_t oz = idx[2 * S + c] + (Contiguous ? idx[0] : 0);
+    for (int b = 0; b < S; ++b) {
+      const double wyz = w[S + b] * wz;
+      const std::int32_t off = idx[S + b] + oz;
+      for (int m = 0; m < NC; ++m) {
+        if constexpr (Contiguous) {
+          acc[m] += wyz * Eigen::Map<const Row<S>>(q[std::size_t(m)] + off);
+        } else {
+          for (int a = 0; a < S; ++a) acc[m][a] += wyz * q[std::size_t(m)][off + idx[a]];
+        }
+      }
+    }
+  }
+  const Eigen::Map<const Row<S>> wx(w);
+  for (int m = 0; m < NC; ++m) out[m] = (wx * acc[m]).sum();
+}
+
+// f_m(node(a, b, c)) += w_x[a] w_y[b] w_z[c] F_m: the adjoint of interpolate_point.
+template <int S, bool Contiguous>
+void spread_point(const double* w, const std::int32_t* idx, const double (&F)[3],
+                  const std::array<double*, 3>& f) {
+  const Eigen::Map<const Row<S>> wx(w);
+  const Row<S> g[3] = {F[0] * wx, F[1] * wx, F[2] * wx};  // x-weights times the force
+  for (int c = 0; c < S; ++c) {
+    const double wz = w[2 * S + c];
+    const std::int32_t oz = idx[2 * S + c] + (Contiguous ? idx[0] : 0);
+    for (int b = 0; b < S; ++b) {
+      const double wyz = w[S + b] * wz;
+      const std::int32_t off = idx[S + b] + oz;
+      for (int m = 0; m < 3; ++m) {
+        if constexpr (Contiguous) {
+          Eigen::Map<Row<S>>(f[std::size_t(m)] + off) += wyz * g[m];
+        } else {
+          for (int a = 0; a < S; ++a) f[std::size_t(m)][off + idx[a]] += wyz * g[m][a];
+        }
+      }
+    }
+  }
+}
+
+// Interpolation at the points [begin, end): out is NC x #points.
 template <class Kernel, int NC>
 void interpolate_points(const DeltaWeights& W, const std::array<const double*, NC>& q,
                         Index begin, Index end, double* out) {
@@ -25,73 +80,24 @@ void interpolate_points(const DeltaWeights& W, const std::array<const double*, N
   for (Index p = begin; p < end; ++p) {
     const double* w = W.w.data() + 3 * S * p;
     const std::int32_t* idx = W.idx.data() + 3 * S * p;
-    const bool contiguous = contiguous_x<S>(idx);
-    std::array<double, NC> acc{};
-    for (int c = 0; c < S; ++c) {
-      for (int b = 0; b < S; ++b) {
-        const double wyz = w[S + b] * w[2 * S + c];
-        const std::int32_t off = idx[S + b] + idx[2 * S + c];
-        std::array<double, NC> line{};
-        if (contiguous) {
-          for (int m = 0; m < NC; ++m) {
-            const double* row = q[std::size_t(m)] + off + idx[0];
-            for (int a = 0; a < S; ++a) line[std::size_t(m)] += w[a] * row[a];
-          }
-        } else {
-          for (int m = 0; m < NC; ++m)
-            for (int a = 0; a < S; ++a) line[std::size_t(m)] += w[a] * q[std::size_t(m)][off + idx[a]];
-        }
-        for (int m = 0; m < NC; ++m) acc[std::size_t(m)] += wyz * line[std::size_t(m)];
-      }
-    }
-    for (int m = 0; m < NC; ++m) out[NC * p + m] = acc[std::size_t(m)];
+    if (contiguous_x<S>(idx)) interpolate_point<S, NC, true>(w, idx, q, out + NC * p);
+    else interpolate_point<S, NC, false>(w, idx, q, out + NC * p);
   }
 }
 
-// f_m(node) += scale w_x[a] w_y[b] w_z[c] F_m for the points order[q] (or q when order is
-// null), q in [begin, end): the adjoint of interpolate_points (scale = 1 / (hx hy hz)).
+// Spreading of the points order[q] (or q when order is null), q in [begin, end), with the
+// forces F (3 x #points) times scale = 1 / (hx hy hz).
 template <class Kernel>
 void spread_points(const DeltaWeights& W, const double* F, const std::int32_t* order, Index begin,
                    Index end, double scale, const std::array<double*, 3>& f) {
   constexpr int S = Kernel::support;
-  double* __restrict f0 = f[0];
-  double* __restrict f1 = f[1];
-  double* __restrict f2 = f[2];
   for (Index q = begin; q < end; ++q) {
     const Index p = order ? order[q] : q;
     const double* w = W.w.data() + 3 * S * p;
     const std::int32_t* idx = W.idx.data() + 3 * S * p;
-    // x-weights times the force, per component
-    double gx[S], gy[S], gz[S];
-    for (int a = 0; a < S; ++a) {
-      gx[a] = scale * F[3 * p] * w[a];
-      gy[a] = scale * F[3 * p + 1] * w[a];
-      gz[a] = scale * F[3 * p + 2] * w[a];
-    }
-    const bool contiguous = contiguous_x<S>(idx);
-    for (int c = 0; c < S; ++c) {
-      for (int b = 0; b < S; ++b) {
-        const double wyz = w[S + b] * w[2 * S + c];
-        const std::int32_t off = idx[S + b] + idx[2 * S + c];
-        if (contiguous) {
-          double* __restrict r0 = f0 + off + idx[0];
-          double* __restrict r1 = f1 + off + idx[0];
-          double* __restrict r2 = f2 + off + idx[0];
-          for (int a = 0; a < S; ++a) {
-            r0[a] += wyz * gx[a];
-            r1[a] += wyz * gy[a];
-            r2[a] += wyz * gz[a];
-          }
-        } else {
-          for (int a = 0; a < S; ++a) {
-            const std::int32_t node = off + idx[a];
-            f0[node] += wyz * gx[a];
-            f1[node] += wyz * gy[a];
-            f2[node] += wyz * gz[a];
-          }
-        }
-      }
-    }
+    const double Fp[3] = {scale * F[3 * p], scale * F[3 * p + 1], scale * F[3 * p + 2]};
+    if (contiguous_x<S>(idx)) spread_point<S, true>(w, idx, Fp, f);
+    else spread_point<S, false>(w, idx, Fp, f);
   }
 }
 

@@ -172,6 +172,9 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
     if (meta.is_discarded() || !meta.contains("initial_energy"))
       throw fg::InputError(fmt::format("{}: checkpoint metadata is not valid", file.string()));
     initial_energy = meta["initial_energy"].get<double>();
+    if (meta.value("grid", grid.n) != grid.n)
+      throw fg::InputError(fmt::format("{}: the checkpoint is of a {} grid, the scene has {}",
+                                       file.string(), meta["grid"].dump(), json(grid.n).dump()));
     if (meta.value("dt", scene.time.dt) != scene.time.dt)
       spdlog::warn("{}: the checkpoint was written with dt = {} s, the scene has {} s: the "
                    "continuation will not match an uninterrupted run", file.string(),
@@ -213,11 +216,13 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
     integ.step(state, dt);
     const std::int64_t n = state.step;
     const bool output = due(n, T.output_stride) || n == T.num_steps;
+    const bool checkpoint = due(n, T.checkpoint_every) && n != T.num_steps;
 
     auto t0 = Clock::now();
     std::optional<std::string> bad = guard.check_positions(state.X);
     GuardSample g{n, state.t};
-    if (!bad && (output || n % guard_stride == 0)) {
+    // A checkpoint is written only of a fully checked state: it must be a good one.
+    if (!bad && (output || checkpoint || n % guard_stride == 0)) {
       g = sample_of(state, integ, dt);
       bad = guard.check(g);
     }
@@ -234,7 +239,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
     times.output += seconds_since(t0);
 
     t0 = Clock::now();
-    if (due(n, T.checkpoint_every) && n != T.num_steps) {
+    if (checkpoint) {
       write_checkpoint(folder.checkpoint_path(), checkpoint_of(state, meta));
       last_checkpoint = fmt::format("{} (step {})", folder.checkpoint_path().string(), n);
     }

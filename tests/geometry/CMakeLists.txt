@@ -12,7 +12,7 @@ endif()
 
 set(_geometry_cases
   membrane_square membrane_circle sphere ellipsoid tube mitral_housing aortic_housing
-  aortic_valve aortic_valve_dynamic mitral_valve mitral_valve_dynamic mitral_valve_3_1)
+  aortic_valve aortic_valve_dynamic aortic_valve_flipped mitral_valve mitral_valve_dynamic mitral_valve_3_1)
 set(_fibregen_arg)
 if(TARGET fibregen)
   set(_fibregen_arg --fibregen "$<TARGET_FILE:fibregen>")
@@ -23,3 +23,8 @@ foreach(_case IN LISTS _geometry_cases)
                    --gmsh "${IB_GMSH_EXE}" --work "${CMAKE_CURRENT_BINARY_DIR}/work" ${_fibregen_arg})
   set_tests_properties(geometry.${_case} PROPERTIES LABELS "unit;geometry" TIMEOUT 120)
 endforeach()
+
+# The examples' flow waveforms: mean flow = the setting, the shape of Section 3.2.1.
+add_test(NAME geometry.flow_waveforms
+         COMMAND "${IB_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_waveforms.py")
+set_tests_properties(geometry.flow_waveforms PROPERTIES LABELS "unit;geometry" TIMEOUT 60)

@@ -75,7 +75,13 @@ CASES = {
                                  tethered=["frame"], normals="up", gap=2.5, H=80.0 / 72,
                                  gap_pairs=[("leaflet_1", "leaflet_2"), ("leaflet_2", "leaflet_3"),
                                             ("leaflet_1", "leaflet_3")]),
-    "mitral_valve": dict(geo="mitral_valve.geo", set={"mesh_size": 1.0},
+    # normals_upstream = 0 flips the leaflets' normals downstream
+    "aortic_valve_flipped": dict(geo="aortic_valve.geo", set={"mesh_size": 1.5, "normals_upstream": 0},
+                                 surfaces=["leaflet_1", "leaflet_2", "leaflet_3"],
+                                 curves=["frame", "free_edge_1", "free_edge_2", "free_edge_3"],
+                                 points=[], config=f"{EX}/aortic/fibregen_valve.json",
+                                 tethered=["frame"], normals="down"),
+    "mitral_valve": dict(geo="mitral_valve.geo", set={"mesh_size": 1.0}, geo_direct=True,
                          surfaces=["anterior", "posterior"],
                          curves=["annulus", "posts", "free_edge_anterior", "free_edge_posterior",
                                  "chord_1", "chord_2", "chord_3", "chord_4"],
@@ -165,9 +171,12 @@ def check_mesh(c: Checker, case: dict, mesh: msh41.Mesh) -> None:
         if case.get("normals") == "out":
             vol = signed_volume(mesh, conn)
             c.check(vol > 0, f"'{name}': normals outward (enclosed volume {vol:.4g} mm^3)")
-        if case.get("normals") == "up":
+        if case.get("normals") in ("up", "down"):
             nz = n[:, 2].sum() / np.linalg.norm(n, axis=1).sum()
-            c.check(nz < 0, f"'{name}': normals upstream (mean n_z {nz:.3f} < 0)")
+            if case["normals"] == "up":
+                c.check(nz < 0, f"'{name}': normals upstream (mean n_z {nz:.3f} < 0)")
+            else:
+                c.check(nz > 0, f"'{name}': normals downstream (mean n_z {nz:.3f} > 0)")
     if "on_ellipsoid" in case:
         ax, ay, az = case["on_ellipsoid"]
         x = mesh.xyz
@@ -269,6 +278,14 @@ def check_fibregen(c: Checker, case: dict, mesh: msh41.Mesh, msh: str, fibregen:
     if exp is None:
         exp = len(net["points"])
     c.check(nt == exp, f"tethered points {nt} == designed {exp}")
+    if case.get("geo_direct"):
+        # fibregen meshing the .geo itself (its own gmsh session) must accept it too
+        direct = os.path.join(work, "network_geo.json")
+        cmd = [fibregen, os.path.join(ROOT, "geometry", case["geo"]), "--config", cfg, "--output", direct]
+        res = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        quads = re.findall(r"(\d+) quads", res.stdout + res.stderr)
+        c.check(res.returncode == 0 and os.path.exists(direct),
+                f"fibregen on the .geo itself: exit {res.returncode}, {quads[:1]} quads (script defaults)")
     if case.get("chords"):
         # chord points on the leaflet are the leaflet's own points (shared ids)
         elem_pts = {p for e in net["elements"] for p in e["points"]}

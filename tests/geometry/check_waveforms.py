@@ -26,12 +26,13 @@ for valve in ("aortic", "mitral"):
         want = bpm * sv / 1000.0
         k_max = int(q.argmax())
         rate = np.diff(q) / np.diff(t)
-        # plateau: between the start and the peak, the slope drops below 20 % of the initial
-        # rise somewhere and rises again afterwards
+        # plateau: after the initial rise and below 80 % of the peak, the slope drops below
+        # 10 % of the initial rise's, and then at least doubles again on the way to the peak
         rise = rate[:k_max]
-        first = rise[: max(1, len(rise) // 4)].max()
-        low = int(np.argmax(rise < 0.2 * first)) if (rise < 0.2 * first).any() else -1
-        plateau = low > 0 and rise[low:].max() > 0.3 * first
+        i_first = int(rise[: max(1, len(rise) // 4)].argmax())
+        first = rise[i_first]
+        slow = [i for i in range(i_first, len(rise)) if rise[i] < 0.1 * first and q[i] < 0.8 * q[k_max]]
+        plateau = bool(slow) and rise[slow[0]:].max() > 2 * max(rise[slow[0]], 1e-12)
         after = q[k_max:]
         d = np.diff(after)
         minima = sum(1 for i in range(1, len(d)) if d[i - 1] < 0 <= d[i] and after[i] > 0.05 * q.max())

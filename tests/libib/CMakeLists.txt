@@ -22,6 +22,19 @@ ib_add_test(NAME test_scene SOURCES scene/test_scene.cpp LIBS ib::run)
 ib_add_test(NAME test_checkpoint_io SOURCES output/test_checkpoint_io.cpp LIBS ib::run)
 ib_add_test(NAME test_results_folder SOURCES output/test_results_folder.cpp LIBS ib::run)
 ib_add_test(NAME test_vti_writer SOURCES output/test_vti_writer.cpp LIBS ib::run VTK::IOXML)
+add_library(ib_test_membrane_case STATIC run/membrane_case.cpp)
+target_include_directories(ib_test_membrane_case PUBLIC run)
+target_link_libraries(ib_test_membrane_case PUBLIC ib::forces ib_test_quad_net nlohmann_json::nlohmann_json PRIVATE ib_warnings)
+target_compile_definitions(ib_test_membrane_case PRIVATE IB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# The whole-pipeline cases: each source builds a default test and, with IB_SLOW_CASES, its
+# grid-convergence study (LABELS slow; results in docs/validation.md).
+ib_add_test(NAME test_resume SOURCES run/test_resume.cpp LIBS ib::run ib_test_membrane_case)
+ib_add_test(NAME test_blowup_guard SOURCES run/test_blowup_guard.cpp LIBS ib::run ib_test_membrane_case)
+foreach(_case laplace_sphere ellipsoid_relaxation)
+  ib_add_test(NAME test_${_case} SOURCES run/test_${_case}.cpp LIBS ib::run ib_test_membrane_case)
+  ib_add_test(NAME test_${_case}_slow SOURCES run/test_${_case}.cpp LIBS ib::run ib_test_membrane_case LABELS slow)
+  target_compile_definitions(test_${_case}_slow PRIVATE IB_SLOW_CASES)
+endforeach()
 # end scene, output, driver
 
 # ---- core numerics (ib::core): grid, kernels, coupling, fluid, integrators ----

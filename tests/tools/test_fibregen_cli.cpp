@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
+#include <numbers>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +94,10 @@ std::string msh22(const std::vector<std::array<double, 3>>& nodes, const std::ve
     s += std::to_string(k + 1) + " " + type + " 2 " + phys + " " + phys + rest + "\n";
   }
   return s + "$EndElements\n";
+}
+
+std::string fmt_quad(int a, int b, int c, int d) {
+  return "3 1 " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " + std::to_string(d);
 }
 
 // 2 x 1 unit quads: nodes 1..6 at (i, j), quads "3 1 ...".
@@ -193,14 +199,21 @@ TEST_F(FibregenCli, MeshCheckErrors) {
   expect_input_error(file("repeated.msh", msh22(strip_nodes, {"3 1 1 2 5 4", "3 1 2 3 3 5"})), cfg,
                      {"degenerate element: quad 1", "repeats node"});
   expect_input_error(file("sliver.msh", msh22({{0, 0, 0}, {1, 0, 0}, {1, 5e-9, 0}, {0, 5e-9, 0}}, {"3 1 1 2 3 4"})), cfg,
-                     {"degenerate element: quad 0", "below the tolerance", "(1, 5e-09, 0)"});
+                     {"degenerate element: quad 0", "below the tolerance", "(0.001, 5e-12, 0) m"});
   expect_input_error(file("fins.msh", msh22({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {0, 1, 1}, {-1, 0, 0}, {-1, 1, 0}},
                                             {"3 1 1 2 3 4", "3 1 1 4 6 5", "3 1 1 7 8 4"})),
                      cfg, {"non-manifold edge", "quads 0, 1 and 2"});
-  // A Moebius band of 4 quads (ends joined with a half twist).
-  expect_input_error(file("moebius.msh", msh22({{1, 0, -0.3}, {1, 0, 0.3}, {0, 1, -0.3}, {0, 1, 0.3}, {-1, 0, -0.3}, {-1, 0, 0.3}, {0, -1, -0.3}, {0, -1, 0.3}},
-                                               {"3 1 1 3 4 2", "3 1 3 5 6 4", "3 1 5 7 8 6", "3 1 7 2 1 8"})),
-                     cfg, {"surface 'leaflet' cannot be oriented consistently"});
+  // A Moebius band of 8 quads: the strip's cross-section turns by half a turn once around.
+  std::vector<std::array<double, 3>> band;
+  std::vector<std::string> band_quads;
+  for (int i = 0; i < 8; ++i) {
+    const double t = 2 * std::numbers::pi * i / 8, w = 0.3;
+    for (double side : {-w, w})
+      band.push_back({(1 + side * std::cos(t / 2)) * std::cos(t), (1 + side * std::cos(t / 2)) * std::sin(t), side * std::sin(t / 2)});
+    const int a = 2 * i + 1, b = 2 * ((i + 1) % 8) + 1;  // 1-based ids of this and the next station
+    band_quads.push_back(i < 7 ? fmt_quad(a, b, b + 1, a + 1) : fmt_quad(a, b + 1, b, a + 1));
+  }
+  expect_input_error(file("moebius.msh", msh22(band, band_quads)), cfg, {"surface 'leaflet' cannot be oriented consistently"});
 }
 
 TEST_F(FibregenCli, RepairsWarnWithCounts) {

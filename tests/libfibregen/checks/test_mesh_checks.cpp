@@ -116,7 +116,7 @@ TEST(MeshChecks, DegenerateElementsAreErrorsNamingThem) {
   e = error_of(m);
   EXPECT_NE(e.find("degenerate element: quad 0"), std::string::npos) << e;
   EXPECT_NE(e.find("below the tolerance"), std::string::npos) << e;
-  EXPECT_NE(e.find("at (1, 5e-09, 0)"), std::string::npos) << e;  // coordinates named
+  EXPECT_NE(e.find("at (1, 5e-09, 0) m"), std::string::npos) << e;  // coordinates named
 }
 
 TEST(MeshChecks, NonManifoldEdgeIsAnError) {
@@ -134,7 +134,7 @@ TEST(MeshChecks, NonManifoldEdgeIsAnError) {
   m.quad_surface = {0, 0, 0};
   m.surface_names = {"fins"};
   const std::string e = error_of(m);
-  EXPECT_NE(e.find("non-manifold edge from node 3 at (0, 1, 0) to node 0 at (0, 0, 0)"), std::string::npos) << e;
+  EXPECT_NE(e.find("non-manifold edge from node 3 at (0, 1, 0) m to node 0 at (0, 0, 0) m"), std::string::npos) << e;
   EXPECT_NE(e.find("quads 0, 1 and 2"), std::string::npos) << e;
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -378,6 +379,24 @@ TEST_F(NetworkIo, HugeCborArrayHeaderIsRefusedBeforeAllocating) {
   const auto msg = read_error(file("net.cbor"));
   EXPECT_EQ(msg.rfind(file("net.cbor").string() + ": points: ", 0), 0u) << msg;
   EXPECT_NE(msg.find("1000000000000"), std::string::npos) << msg;
+}
+
+// An unknown field may nest, but not without bound: the CBOR parser recurses per level.
+TEST_F(NetworkIo, DeeplyNestedFieldIsRefusedWithoutCrashing) {
+  json j = example_network();
+  j["extra"] = nullptr;
+  auto bytes = json::to_cbor(j);
+  // Replace the null (0xf6) of "extra" by 100000 nested one-entry arrays.
+  const std::string key = "extra";
+  const auto at = std::search(bytes.begin(), bytes.end(), key.begin(), key.end()) + 5;
+  ASSERT_EQ(*at, 0xf6);
+  std::vector<std::uint8_t> nested(100000, 0x81);
+  nested.push_back(0xf6);
+  bytes.erase(at);
+  bytes.insert(std::search(bytes.begin(), bytes.end(), key.begin(), key.end()) + 5, nested.begin(), nested.end());
+  write_bytes(file("net.cbor"), bytes);
+  const auto msg = read_error(file("net.cbor"));
+  EXPECT_EQ(msg.rfind(file("net.cbor").string() + ": extra: nested more than 256 levels deep", 0), 0u) << msg;
 }
 
 TEST_F(NetworkIo, NonFiniteCborNumbersAreRefused) {

@@ -159,14 +159,14 @@ TEST(VtkOutput, SurfaceAndFibresReadBack) {
     const auto n = static_cast<vtkIdType>(s.net.elements.size());
     ASSERT_EQ(surface->GetNumberOfCells(), n);
     ASSERT_EQ(surface->GetNumberOfPoints(), 4 * n);  // 4 points per element, not shared
-    for (const auto& q : scalar_fields(s.fields)) {
+    for (const auto& q : surface_fields(s.fields)) {  // float32 in the file
       vtkDataArray* a = surface->GetCellData()->GetArray(q.name);
       ASSERT_NE(a, nullptr) << q.name;
-      EXPECT_EQ(a->GetTuple1(n - 1), (*q.values)[n - 1]) << q.name;
+      EXPECT_EQ(a->GetTuple1(n - 1), static_cast<float>((*q.values)[n - 1])) << q.name;
     }
     double x[3];
     surface->GetPoint(4 * 2 + 3, x);  // element 2, node N4
-    EXPECT_EQ(Eigen::Vector3d(x[0], x[1], x[2]), s.fields.nodes[2][3]);
+    EXPECT_LT((Eigen::Vector3d(x[0], x[1], x[2]) - s.fields.nodes[2][3]).norm(), 1e-9);
     ASSERT_NE(surface->GetPointData()->GetArray("displacement"), nullptr);
     ASSERT_NE(surface->GetCellData()->GetArray("green_strain"), nullptr);
     EXPECT_EQ(surface->GetCellData()->GetArray("green_strain")->GetNumberOfComponents(), 6);
@@ -174,7 +174,8 @@ TEST(VtkOutput, SurfaceAndFibresReadBack) {
     auto fibres = read_vtp(dir / "fibres.vtp");
     EXPECT_EQ(fibres->GetNumberOfCells(), static_cast<vtkIdType>(s.net.segments.size()));
     EXPECT_EQ(fibres->GetNumberOfPoints(), s.net.num_points());
-    EXPECT_EQ(fibres->GetCellData()->GetArray("stretch")->GetTuple1(5), s.segments.stretch[5]);
+    EXPECT_EQ(fibres->GetCellData()->GetArray("stretch")->GetTuple1(5), static_cast<float>(s.segments.stretch[5]));
+    EXPECT_EQ(fibres->GetCellData()->GetArray("chord")->GetTuple1(0), -1);
     ASSERT_NE(fibres->GetCellData()->GetArray("force"), nullptr);
   }
   fs::remove_all(dir);

@@ -1,0 +1,104 @@
+// A run interrupted at a checkpoint and resumed gives bit-identical frames, probes and log
+// to an uninterrupted run (convection on, a Taylor-Green flow through a prestressed
+// membrane, so that every part of the state matters: positions, velocity and the previous
+// convective term of Adams-Bashforth 2).
+
+#include "membrane_case.hpp"
+
+#include "network/frame_io.hpp"
+#include "network/input_error.hpp"
+#include "run/run_simulation.hpp"
+#include "scene/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Resume, InterruptedAndResumedRunIsBitIdentical) {
+  ib::test::MembraneSpec spec;
+  spec.n = 6;
+  const auto net = ib::test::membrane_network(spec);
+  const auto dir = ib::test::fresh_test_dir("resume");
+  const double dt = 1e-4;
+  auto j = ib::test::membrane_scene(dir, net, 0.04, 16, dt, 40 * dt, 5 * dt);
+  j["fluid"]["convection"] = true;
+  j["time"]["checkpoint_every"] = 10;
+  j["initial_velocity"] = {{"type", "taylor-green"}, {"amplitude", 0.02}};
+  j["probes"].push_back({{"name", "u_mid"}, {"type", "velocity"}, {"at", {0.01, 0.013, 0.02}}});
+  const auto scene = ib::read_scene(ib::test::write_scene(dir, j));
+
+  ib::RunOptions opt;
+  opt.quiet = true;
+  opt.fft_planning = ib::FftPlanning::estimate;
+
+  opt.output_dir = dir / "whole";
+  ASSERT_TRUE(ib::run_simulation(scene, opt).ok);
+
+  opt.output_dir = dir / "pieces";
+  opt.stop_after_step = 23;  // interrupted at step 23: the last checkpoint is at step 20
+  const auto part = ib::run_simulation(scene, opt);
+  ASSERT_TRUE(part.ok);
+  EXPECT_EQ(part.steps, 23);
+  EXPECT_NE(slurp(dir / "pieces" / "run.json").find("\"interrupted\""), std::string::npos);
+  opt.stop_after_step = -1;
+  opt.resume_dir = dir / "pieces";
+  const auto rest = ib::run_simulation(scene, opt);
+  ASSERT_TRUE(rest.ok);
+  EXPECT_EQ(rest.steps, 40);
+
+  const auto whole = fg::list_frames(dir / "whole"), pieces = fg::list_frames(dir / "pieces");
+  ASSERT_EQ(whole.size(), 9u);
+  ASSERT_EQ(pieces.size(), whole.size());
+  int identical = 0;
+  for (std::size_t k = 0; k < whole.size(); ++k) {
+    EXPECT_EQ(whole[k].step, pieces[k].step);
+    const bool same = slurp(whole[k].path) == slurp(pieces[k].path);
+    EXPECT_TRUE(same) << "frame of step " << whole[k].step << " differs";
+    identical += same;
+  }
+  const auto a = fg::read_frame(whole.back().path), b = fg::read_frame(pieces.back().path);
+  const double moved = (a.points - fg::read_frame(whole.front().path).points).cwiseAbs().maxCoeff();
+  std::printf("    %d of %zu frames bit-identical; max |X_whole - X_resumed| at the end = %.3e m "
+              "(points moved up to %.3e m)\n",
+              identical, whole.size(), (a.points - b.points).cwiseAbs().maxCoeff(), moved);
+  EXPECT_GT(moved, 1e-7);  // the comparison means something only if the points moved
+  EXPECT_EQ(slurp(dir / "whole" / "probes.csv"), slurp(dir / "pieces" / "probes.csv"));
+  EXPECT_EQ(slurp(dir / "whole" / "log.txt"), slurp(dir / "pieces" / "log.txt"));
+}
+
+TEST(Resume, RefusesACheckpointOfAnotherScene) {
+  ib::test::MembraneSpec spec;
+  spec.n = 4;
+  const auto dir = ib::test::fresh_test_dir("resume_mismatch");
+  const double dt = 1e-4;
+  auto j = ib::test::membrane_scene(dir, ib::test::membrane_network(spec), 0.04, 16, dt, 10 * dt, 5 * dt);
+  ib::RunOptions opt;
+  opt.quiet = true;
+  opt.fft_planning = ib::FftPlanning::estimate;
+  opt.output_dir = dir / "results";
+  ASSERT_TRUE(ib::run_simulation(ib::read_scene(dir / "scene.json"), opt).ok);
+  j["fluid"]["grid"] = {20, 20, 20};
+  const auto other = ib::read_scene(ib::test::write_scene(dir, j));
+  opt.resume_dir = dir / "results";
+  try {
+    ib::run_simulation(other, opt);
+    ADD_FAILURE() << "resumed on another grid";
+  } catch (const fg::InputError& e) {
+    std::printf("    %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("checkpoint.bin"), std::string::npos);
+  }
+}
+
+}  // namespace
