@@ -79,11 +79,15 @@ void BM_summary(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(fg::summarise_frame(c.model, f, s, c.X, 0, 0));
 }
 
+// Arg 0: uncompressed / LZ4. The writer is kept from frame to frame (its first frame pays
+// for building the topology and fresh arrays: BM_frame_first_written).
 void BM_write_surface_vtp(benchmark::State& state) {
   Case& c = the_case();
   const auto f = fg::compute_element_fields(c.model, c.X);
   const auto comp = state.range(0) ? fg::VtkCompression::lz4 : fg::VtkCompression::none;
-  for (auto _ : state) fg::write_surface_vtp(c.dir / "surface.vtp", c.net, f, comp);
+  fg::VtpSeriesWriter w(c.net, comp);
+  w.write_surface(c.dir / "surface.vtp", f);
+  for (auto _ : state) w.write_surface(c.dir / "surface.vtp", f);
   state.counters["MB"] = static_cast<double>(fs::file_size(c.dir / "surface.vtp")) / 1e6;
 }
 
@@ -91,7 +95,9 @@ void BM_write_fibres_vtp(benchmark::State& state) {
   Case& c = the_case();
   const auto s = fg::compute_segment_fields(c.model, c.X);
   const auto comp = state.range(0) ? fg::VtkCompression::lz4 : fg::VtkCompression::none;
-  for (auto _ : state) fg::write_fibres_vtp(c.dir / "fibres.vtp", c.net, c.X, s, comp);
+  fg::VtpSeriesWriter w(c.net, comp);
+  w.write_fibres(c.dir / "fibres.vtp", c.X, s);
+  for (auto _ : state) w.write_fibres(c.dir / "fibres.vtp", c.X, s);
   state.counters["MB"] = static_cast<double>(fs::file_size(c.dir / "fibres.vtp")) / 1e6;
 }
 
@@ -103,19 +109,39 @@ void BM_write_elements_csv(benchmark::State& state) {
 }
 
 // One whole frame as ibpost does it: fields, summary, both .vtp files and elements.csv.
+// Steady state of a series: buffers and VTK datasets kept from the previous frame.
 void BM_frame_processed_and_written(benchmark::State& state) {
   Case& c = the_case();
   const auto comp = state.range(0) ? fg::VtkCompression::lz4 : fg::VtkCompression::none;
-  fg::ElementFields f;  // reused from frame to frame, as ibpost does
+  fg::ElementFields f;
   fg::SegmentFields s;
-  fg::compute_element_fields(c.model, c.X, f);  // warm: the steady state of a series
-  fg::compute_segment_fields(c.model, c.X, s);
-  for (auto _ : state) {
+  fg::VtpSeriesWriter w(c.net, comp);
+  auto frame = [&] {
     fg::compute_element_fields(c.model, c.X, f);
     fg::compute_segment_fields(c.model, c.X, s);
     benchmark::DoNotOptimize(fg::summarise_frame(c.model, f, s, c.X, 0, 0));
-    fg::write_surface_vtp(c.dir / "surface.vtp", c.net, f, comp);
-    fg::write_fibres_vtp(c.dir / "fibres.vtp", c.net, c.X, s, comp);
+    w.write_surface(c.dir / "surface.vtp", f);
+    w.write_fibres(c.dir / "fibres.vtp", c.X, s);
+    fg::write_elements_csv(c.dir / "elements.csv", c.net, f);
+  };
+  frame();  // warm
+  for (auto _ : state) frame();
+  elements_counter(state);
+}
+
+// The first (or only) frame of a run: every buffer and VTK array is fresh memory.
+void BM_frame_first_written(benchmark::State& state) {
+  Case& c = the_case();
+  const auto comp = state.range(0) ? fg::VtkCompression::lz4 : fg::VtkCompression::none;
+  for (auto _ : state) {
+    fg::ElementFields f;
+    fg::SegmentFields s;
+    fg::VtpSeriesWriter w(c.net, comp);
+    fg::compute_element_fields(c.model, c.X, f);
+    fg::compute_segment_fields(c.model, c.X, s);
+    benchmark::DoNotOptimize(fg::summarise_frame(c.model, f, s, c.X, 0, 0));
+    w.write_surface(c.dir / "surface.vtp", f);
+    w.write_fibres(c.dir / "fibres.vtp", c.X, s);
     fg::write_elements_csv(c.dir / "elements.csv", c.net, f);
   }
   elements_counter(state);
@@ -130,5 +156,6 @@ BENCHMARK(BM_write_surface_vtp)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_write_fibres_vtp)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_write_elements_csv)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_frame_processed_and_written)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_frame_first_written)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

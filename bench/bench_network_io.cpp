@@ -2,6 +2,9 @@
 // and 5e5 elements as JSON and as CBOR, with nlohmann's DOM parse of the same files as the
 // reference the streaming reader replaces.
 //
+// Two references from nlohmann's own code, on the same files: its SAX parser with a handler
+// that does nothing (the floor for any reader built on it) and its DOM parse.
+//
 // Time: Google Benchmark, one iteration per repetition; run with --benchmark_repetitions=5
 // and quote the medians. Peak memory: each case also runs once in a fresh child process
 // (this program with --peak), whose peak resident set size (VmHWM) is the counter peak_MB;
@@ -106,6 +109,33 @@ nlohmann::json dom_read(const fs::path& file) {
   return file.extension() == ".json" ? nlohmann::json::parse(bytes) : nlohmann::json::from_cbor(bytes);
 }
 
+// nlohmann's SAX parser with a handler that does nothing, over the file in memory: the
+// floor for any reader built on it.
+struct NullSax : nlohmann::json_sax<nlohmann::json> {
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+};
+
+bool sax_floor(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  NullSax sax;
+  const auto format = file.extension() == ".json" ? nlohmann::json::input_format_t::json
+                                                   : nlohmann::json::input_format_t::cbor;
+  return nlohmann::json::sax_parse(bytes, &sax, format);
+}
+
 // ---- peak memory in a fresh process ---------------------------------------------------------
 
 double peak_resident_mb() {
@@ -116,12 +146,14 @@ double peak_resident_mb() {
   return 0.0;
 }
 
-// Child mode: `--peak read|dom|write FILE` runs the case once and prints its peak RSS.
+// Child mode: `--peak read|floor|dom|write FILE` runs the case once and prints its peak RSS.
 int run_peak_child(std::string_view op, const fs::path& file) {
   if (op == "read") {
     benchmark::DoNotOptimize(fg::read_network(file));
   } else if (op == "dom") {
     benchmark::DoNotOptimize(dom_read(file));
+  } else if (op == "floor") {
+    benchmark::DoNotOptimize(sax_floor(file));
   } else if (op == "write") {
     const Network net = synthetic_network();
     std::printf("network_MB %.1f\n", peak_resident_mb());
@@ -176,11 +208,19 @@ void BM_dom_read(benchmark::State& state, std::string ext) {
   add_peak_counters(state, "dom", file);
 }
 
+void BM_sax_floor(benchmark::State& state, std::string ext) {
+  const auto file = input_file(ext);
+  for (auto _ : state)
+    if (!sax_floor(file)) state.SkipWithError("parse error");
+  add_peak_counters(state, "floor", file);
+}
+
 void register_all() {
   for (const std::string ext : {".json", ".cbor"}) {
     const auto name = ext.substr(1);
     for (auto* b : {benchmark::RegisterBenchmark(("write_" + name).c_str(), BM_write, ext),
                     benchmark::RegisterBenchmark(("read_" + name).c_str(), BM_read, ext),
+                    benchmark::RegisterBenchmark(("nlohmann_sax_floor_" + name).c_str(), BM_sax_floor, ext),
                     benchmark::RegisterBenchmark(("nlohmann_dom_read_" + name).c_str(), BM_dom_read, ext)})
       b->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
   }

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 namespace {
@@ -38,17 +39,34 @@ Case bench_case(long c) {
   }
 }
 
-// Median wall time [ms] of f() over `reps` calls.
+double process_cpu_ms() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
+struct Timing {
+  double wall = 0.0, cpu = 0.0;  // medians [ms]; cpu = process CPU time (all threads)
+};
+
+double median(std::vector<double> t) {
+  std::nth_element(t.begin(), t.begin() + long(t.size() / 2), t.end());
+  return t[t.size() / 2];
+}
+
+// Median wall and CPU time [ms] of f() over `reps` calls. On a shared machine the CPU time
+// of a one-thread run is the figure that does not include the other jobs.
 template <class F>
-double median_ms(int reps, F&& f) {
-  std::vector<double> t;
+Timing median_ms(int reps, F&& f) {
+  std::vector<double> wall, cpu;
   for (int r = 0; r < reps; ++r) {
     const auto start = std::chrono::steady_clock::now();
+    const double c0 = process_cpu_ms();
     f();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    cpu.push_back(process_cpu_ms() - c0);
+    wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
-  std::nth_element(t.begin(), t.begin() + reps / 2, t.end());
-  return t[std::size_t(reps / 2)];
+  return {median(wall), median(cpu)};
 }
 
 // range(0): case (0: 64x32x32 + 5e3 points, 1: 64x32x32 + 5e4, 2: 128^3 + 5e5),
@@ -68,7 +86,9 @@ void BM_step(benchmark::State& state) {
   const double dt = 1e-6;
   for (int n = 0; n < 2; ++n) integrator.step(s, dt);
   integrator.reset_timings();
+  const double cpu0 = process_cpu_ms();
   for (auto _ : state) integrator.step(s, dt);
+  const double step_cpu = (process_cpu_ms() - cpu0) / double(state.iterations());
 
   const PhaseTimes& T = integrator.timings();
   const double per = 1e3 / double(T.steps);
@@ -79,6 +99,7 @@ void BM_step(benchmark::State& state) {
   state.counters["forces"] = T.forces * per;
   state.counters["rest"] = T.rest * per;
   state.counters["points"] = double(net.X.cols());
+  state.counters["step_cpu"] = step_cpu;
 
   // Floors, each phase alone, same machine, same run.
   const int reps = c.points > 100000 ? 5 : 15;
@@ -86,28 +107,38 @@ void BM_step(benchmark::State& state) {
   PeriodicFft fft(grid, pool, FftPlanning::measure, wisdom);
   VectorField u(grid, 1e-3), f(grid);
   std::array<ComplexField, 3> spec{fft.make_spectral(), fft.make_spectral(), fft.make_spectral()};
-  const double fft_floor = median_ms(reps, [&] {
+  const Timing fft_floor = median_ms(reps, [&] {
     fft.forward(u, spec);
     fft.inverse(spec, u, false);
   });
   DeltaWeights w;
-  const double weights_floor = 2.0 * median_ms(reps, [&] { compute_weights(grid, params.kernel, s.X, pool, w); });
+  const Timing weights_floor = median_ms(reps, [&] { compute_weights(grid, params.kernel, s.X, pool, w); });
   Eigen::Matrix3Xd U, F = Eigen::Matrix3Xd::Zero(3, s.X.cols());
-  const double interp_floor = 2.0 * median_ms(reps, [&] { interpolate(w, u, pool, U); });
+  const Timing interp_floor = median_ms(reps, [&] { interpolate(w, u, pool, U); });
   std::vector<VectorField> scratch;
-  const double spread_floor = median_ms(reps, [&] { spread(w, U, grid, pool, f, scratch); });
-  const double forces_floor = median_ms(reps, [&] {
+  const Timing spread_floor = median_ms(reps, [&] { spread(w, U, grid, pool, f, scratch); });
+  const Timing forces_floor = median_ms(reps, [&] {
     F.setZero();
     springs.add_forces(s.X, 0.0, F);
   });
-  const double floors = fft_floor + weights_floor + interp_floor + spread_floor + forces_floor;
-  state.counters["floor_fft"] = fft_floor;
-  state.counters["floor_spread"] = spread_floor;
-  state.counters["floor_interp2"] = interp_floor;
-  state.counters["floor_weights2"] = weights_floor;
-  state.counters["floor_forces"] = forces_floor;
-  state.counters["floor_sum"] = floors;
-  state.counters["step_over_floors"] = T.total * per / floors;
+  // The step does 2 weight sets, 2 interpolations, 1 spread, 3+3 FFTs, the forces once.
+  auto sum = [&](double Timing::*m) {
+    return fft_floor.*m + 2 * weights_floor.*m + 2 * interp_floor.*m + spread_floor.*m + forces_floor.*m;
+  };
+  state.counters["floor_fft"] = fft_floor.wall;
+  state.counters["floor_spread"] = spread_floor.wall;
+  state.counters["floor_interp"] = interp_floor.wall;
+  state.counters["floor_weights"] = weights_floor.wall;
+  state.counters["floor_forces"] = forces_floor.wall;
+  state.counters["floor_sum"] = sum(&Timing::wall);
+  state.counters["floor_sum_cpu"] = sum(&Timing::cpu);
+  state.counters["step_over_floors"] = T.total * per / sum(&Timing::wall);
+  state.counters["cpu_step_over_floors"] = step_cpu / sum(&Timing::cpu);
+  state.counters["cpu_floor_fft"] = fft_floor.cpu;
+  state.counters["cpu_floor_spread"] = spread_floor.cpu;
+  state.counters["cpu_floor_interp"] = interp_floor.cpu;
+  state.counters["cpu_floor_weights"] = weights_floor.cpu;
+  state.counters["cpu_floor_forces"] = forces_floor.cpu;
 }
 BENCHMARK(BM_step)
     ->ArgNames({"case", "threads", "convection"})

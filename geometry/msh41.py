@@ -208,10 +208,11 @@ def surface_topology(conn: np.ndarray) -> dict:
 
 
 def min_distance(a: np.ndarray, b: np.ndarray) -> float:
-    """Smallest distance between two point sets (brute force in chunks; fine for 1e4 x 1e4)."""
+    """Smallest distance between two point sets (brute force in chunks of a; O(len(a) len(b))
+    time, about 64 len(b) doubles of memory: fine for the test meshes)."""
     best = np.inf
-    for k in range(0, len(a), 512):
-        d = np.linalg.norm(a[k:k + 512, None, :] - b[None, :, :], axis=2)
+    for k in range(0, len(a), 64):
+        d = np.linalg.norm(a[k:k + 64, None, :] - b[None, :, :], axis=2)
         best = min(best, float(d.min()))
     return best
 

@@ -5,6 +5,7 @@ add_library(fg_network
   network/frame_io.cpp
   network/network_io.cpp
   network/network_reader.cpp
+  network/network_schema.cpp
   network/network_validate.cpp
   network/network_writer.cpp
   element/quad_reconstruction.cpp
@@ -25,6 +26,7 @@ add_library(fg_mesh
   mesh/gmsh_import.cpp
   mesh/assimp_import.cpp
   mesh/triangle_split.cpp
+  mesh/msh_reader.cpp
 )
 target_include_directories(fg_mesh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(fg_mesh

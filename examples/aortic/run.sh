@@ -3,7 +3,10 @@
 #   geometry/*.geo --gmsh--> out/*.msh --fibregen--> out/*.json --ibsolve--> out/<case>/
 #   --ibpost--> out/<case>/post/
 #
-#   examples/aortic/run.sh [CASE ...]     CASE: static (default), flow1 .. flow4, dynamic (all four)
+#   examples/aortic/run.sh [CASE ...]
+#     quick (default)  2 ms of dynamics of the valve alone in a 40 mm box under a 2 kPa ramp
+#     static           16 kPa closing pressure, structure-only static solve (Section 2.5.1)
+#     flow1 .. flow4   one cycle of a flow setting in the tube; dynamic: all four
 #
 # Tools are taken from $IB_TOOLS, else from PATH, else from build/tools or build-*/tools of
 # this checkout. A stage whose tool is missing is skipped with a message. Everything lands
@@ -67,12 +70,23 @@ static_case() {
   solve_and_post scene_static.json static "$out/valve_static.json"
 }
 
+quick_case() {
+  # the static valve network, briefly in fluid: exercises every stage in about a minute
+  if [[ ! -s "$out/valve_static.json" ]]; then
+    mesh aortic_valve.geo "$out/valve_static.msh" mesh_size 0.5 gap 1.5
+    network "$out/valve_static.msh" fibregen_valve.json "$out/valve_static.json" \
+      --grid-spacing 6.25e-4 || return 0
+  fi
+  solve_and_post scene_quick.json quick "$out/valve_static.json"
+}
+
 dynamic_meshes() {
   [[ -s "$out/tube.json" ]] && return 0
   # gap 2.5 mm > 2 h at h = 80 mm / 72 (the dynamic grid, README)
   mesh aortic_valve.geo "$out/valve_dynamic.msh" mesh_size 0.8 gap 2.5
   mesh aortic_housing.geo "$out/housing.msh" mesh_size 0.55 gap 2.5
-  mesh tube.geo "$out/tube.msh" mesh_size 1.1
+  # 160 mm box, periodic along z: one mesh row short, so the two end rings do not coincide
+  mesh tube.geo "$out/tube.msh" mesh_size 1.1 length 158.9
   network "$out/valve_dynamic.msh" fibregen_valve.json "$out/valve_dynamic.json" \
     --grid-spacing 1.1111e-3 || return 1
   network "$out/housing.msh" fibregen_housing.json "$out/housing.json" || return 1
@@ -85,13 +99,14 @@ dynamic_case() {
 }
 
 cases=("$@")
-((${#cases[@]})) || cases=(static)
+((${#cases[@]})) || cases=(quick)
 for c in "${cases[@]}"; do
   case $c in
+    quick) quick_case ;;
     static) static_case ;;
     flow1|flow2|flow3|flow4) dynamic_case "$c" ;;
     dynamic) for f in flow1 flow2 flow3 flow4; do dynamic_case "$f"; done ;;
-    *) echo "usage: $0 [static|flow1|flow2|flow3|flow4|dynamic ...]" >&2; exit 2 ;;
+    *) echo "usage: $0 [quick|static|flow1|flow2|flow3|flow4|dynamic ...]" >&2; exit 2 ;;
   esac
 done
 say "results in ${out}"

@@ -1,5 +1,7 @@
 #include "mesh/read_mesh.hpp"
 
+#include "mesh/msh_reader.hpp"
+
 #include "network/input_error.hpp"
 
 #include <fmt/format.h>
@@ -24,8 +26,11 @@ QuadMesh read_mesh(const std::filesystem::path& file, const MeshImportOptions& o
   if (!std::filesystem::is_regular_file(file))
     throw InputError(fmt::format("{}: no such mesh file", file.string()));
   const MeshKind kind = mesh_kind_of(file);
-  QuadMesh mesh = kind == MeshKind::assimp ? read_assimp_mesh(file, options, warnings)
-                                           : read_gmsh_mesh(file, kind, options, warnings);
+  std::optional<QuadMesh> read;
+  if (kind == MeshKind::gmsh_mesh && !options.gmsh_msh_reader) read = read_msh_ascii(file, options, warnings);
+  QuadMesh mesh = read                       ? std::move(*read)
+                  : kind == MeshKind::assimp ? read_assimp_mesh(file, options, warnings)
+                                             : read_gmsh_mesh(file, kind, options, warnings);
   if (mesh.num_quads() == 0)
     throw InputError(fmt::format("{}: the mesh has no surface elements (quads or triangles)", file.string()));
   return mesh;

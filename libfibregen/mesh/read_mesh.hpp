@@ -1,6 +1,7 @@
 #pragma once
 // Reading a surface mesh into a QuadMesh, whatever its kind (chosen by file extension):
-//   .msh (gmsh 2.2 / 4.1), .geo (meshed here), .step/.stp/.iges/.igs (CAD, meshed here)
+//   .msh ASCII 2.2 / 4.1 -> read_msh_ascii (msh_reader.cpp, faster than gmsh's reader)
+//   other .msh, .geo (meshed here), .step/.stp/.iges/.igs (CAD, meshed here)
 //     -> read_gmsh_mesh (gmsh_import.cpp)
 //   anything else assimp reads (.stl, .obj, .ply, .gltf/.glb, .off, ...)
 //     -> read_assimp_mesh (assimp_import.cpp)
@@ -18,6 +19,7 @@ namespace fg {
 struct MeshImportOptions {
   double unit_scale = 1.0;  // metres per mesh unit (mm: 1e-3); applied to the nodes
   double mesh_size = 0.0;   // target element size for .geo and CAD, in mesh units; 0: unset
+  bool gmsh_msh_reader = false;  // read ASCII .msh through gmsh's API, not msh_reader (tests compare them)
 };
 
 enum class MeshKind { gmsh_mesh, gmsh_geometry, cad, assimp };

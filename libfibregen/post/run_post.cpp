@@ -237,26 +237,26 @@ PostReport run_post(const PostOptions& o) {
   // ---- per frame ----
   std::vector<PvdEntry> surface_series, fibre_series;
   std::vector<FrameSummary> summaries;
-  ElementFields last;
+  ElementFields last;  // reused from frame to frame; holds the last frame at the end
+  SegmentFields segments;
   Eigen::Matrix3Xd last_X;
+  VtpSeriesWriter vtp(net, o.compression);
   for (const FrameSource& src : frames) {
-    Eigen::Matrix3Xd X = load_positions(o, src, net);
-    ElementFields fields = compute_element_fields(model, X);
-    const SegmentFields segments = compute_segment_fields(model, X);
-    summaries.push_back(summarise_frame(model, fields, segments, X, src.time, src.step));
+    last_X = load_positions(o, src, net);
+    compute_element_fields(model, last_X, last);
+    compute_segment_fields(model, last_X, segments);
+    summaries.push_back(summarise_frame(model, last, segments, last_X, src.time, src.step));
     if (o.vtk) {
       const auto surface = fs::path("surface") / fmt::format("surface_{:09d}.vtp", src.step);
       const auto fibres = fs::path("fibres") / fmt::format("fibres_{:09d}.vtp", src.step);
       fs::create_directories(out->dir() / "surface");
       fs::create_directories(out->dir() / "fibres");
-      write_surface_vtp(out->dir() / surface, net, fields, o.compression);
-      write_fibres_vtp(out->dir() / fibres, net, X, segments, o.compression);
+      vtp.write_surface(out->dir() / surface, last);
+      vtp.write_fibres(out->dir() / fibres, last_X, segments);
       surface_series.push_back({src.time, surface.generic_string()});
       fibre_series.push_back({src.time, fibres.generic_string()});
     }
-    spdlog::info("frame step {} t = {:.6g} s: {} elements", src.step, src.time, fields.size());
-    last = std::move(fields);
-    last_X = std::move(X);
+    spdlog::info("frame step {} t = {:.6g} s: {} elements", src.step, src.time, last.size());
   }
   report.frames = frames.size();
 

@@ -31,15 +31,28 @@ namespace {
 // The .vtp files are for looking at: float32 values (7 digits; elements.csv and
 // summary.json keep full double precision) halve the bytes, which at 1e6 elements are most
 // of the cost of a frame.
-vtkNew<vtkFloatArray> as_float(const char* name, const double* data, vtkIdType tuples, int components) {
-  vtkNew<vtkFloatArray> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  a->SetNumberOfTuples(tuples);
-  float* out = a->GetPointer(0);
-  const vtkIdType n = tuples * components;
-  for (vtkIdType k = 0; k < n; ++k) out[k] = static_cast<float>(data[k]);
+vtkFloatArray* float_array(vtkDataSetAttributes* data, const char* name, vtkIdType tuples, int components) {
+  auto* a = vtkFloatArray::SafeDownCast(data->GetArray(name));
+  if (!a) {
+    vtkNew<vtkFloatArray> created;
+    created->SetName(name);
+    created->SetNumberOfComponents(components);
+    data->AddArray(created);
+    a = created;
+  }
+  a->SetNumberOfTuples(tuples);  // no reallocation when the size is unchanged
   return a;
+}
+
+void fill(vtkFloatArray* a, const double* data) {
+  float* out = a->GetPointer(0);
+  const vtkIdType n = a->GetNumberOfValues();
+  for (vtkIdType k = 0; k < n; ++k) out[k] = static_cast<float>(data[k]);
+}
+
+void set_float(vtkDataSetAttributes* data, const char* name, const double* values, vtkIdType tuples,
+               int components) {
+  fill(float_array(data, name, tuples, components), values);
 }
 
 vtkNew<vtkIntArray> int_array(const char* name, vtkIdType n) {
@@ -55,29 +68,39 @@ template <class Conn>
 vtkNew<vtkCellArray> cells(vtkIdType count, vtkIdType points_per_cell, vtkIdType num_points, Conn conn) {
   vtkNew<vtkCellArray> c;
   const vtkIdType total = count * points_per_cell;
-  auto fill = [&](auto& offsets, auto& connectivity) {
+  auto fill_cells = [&](auto& offsets, auto& connectivity) {
     offsets->SetNumberOfValues(count + 1);
     connectivity->SetNumberOfValues(total);
     auto* o = offsets->GetPointer(0);
     auto* x = connectivity->GetPointer(0);
-    for (vtkIdType k = 0; k <= count; ++k) o[k] = static_cast<std::remove_pointer_t<decltype(o)>>(k * points_per_cell);
-    for (vtkIdType k = 0; k < total; ++k) x[k] = static_cast<std::remove_pointer_t<decltype(x)>>(conn(k));
+    using O = std::remove_pointer_t<decltype(o)>;
+    using X = std::remove_pointer_t<decltype(x)>;
+    for (vtkIdType k = 0; k <= count; ++k) o[k] = static_cast<O>(k * points_per_cell);
+    for (vtkIdType k = 0; k < total; ++k) x[k] = static_cast<X>(conn(k));
     c->SetData(offsets, connectivity);
   };
   if (total < std::numeric_limits<std::int32_t>::max() && num_points < std::numeric_limits<std::int32_t>::max()) {
     vtkNew<vtkTypeInt32Array> offsets, connectivity;
-    fill(offsets, connectivity);
+    fill_cells(offsets, connectivity);
   } else {
     vtkNew<vtkTypeInt64Array> offsets, connectivity;
-    fill(offsets, connectivity);
+    fill_cells(offsets, connectivity);
   }
   return c;
 }
 
-vtkNew<vtkPoints> float_points(const double* xyz, vtkIdType n) {
-  vtkNew<vtkPoints> p;
-  p->SetData(as_float("points", xyz, n, 3));
-  return p;
+vtkFloatArray* float_points(vtkPolyData* poly, vtkIdType n) {
+  if (!poly->GetPoints()) {
+    vtkNew<vtkFloatArray> xyz;
+    xyz->SetNumberOfComponents(3);
+    vtkNew<vtkPoints> p;
+    p->SetData(xyz);
+    poly->SetPoints(p);
+  }
+  auto* xyz = vtkFloatArray::SafeDownCast(poly->GetPoints()->GetData());
+  xyz->SetNumberOfTuples(n);
+  poly->GetPoints()->Modified();
+  return xyz;
 }
 
 void write_polydata(const std::filesystem::path& file, vtkPolyData* data, VtkCompression compression) {
@@ -102,67 +125,90 @@ void write_polydata(const std::filesystem::path& file, vtkPolyData* data, VtkCom
 
 }  // namespace
 
-void write_surface_vtp(const std::filesystem::path& file, const Network& net,
-                       const ElementFields& f, VtkCompression compression) {
-  const auto n = static_cast<vtkIdType>(f.size());
-  const double* nodes = n ? f.nodes[0][0].data() : nullptr;
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(float_points(nodes, 4 * n));
-  poly->SetPolys(cells(n, 4, 4 * n, [](vtkIdType k) { return k; }));
+struct VtpSeriesWriter::Impl {
+  const Network& net;
+  VtkCompression compression;
+  vtkSmartPointer<vtkPolyData> surface, fibres;  // built at their first write
+};
 
-  vtkCellData* cd = poly->GetCellData();
-  for (const NamedField& q : surface_fields(f)) cd->AddArray(as_float(q.name, q.values->data(), n, 1));
-  if (n > 0) {
-    cd->AddArray(as_float("normal", f.normal[0].data(), n, 3));
-    cd->AddArray(as_float("principal_direction", f.principal_direction[0].data(), n, 3));
-    cd->AddArray(as_float("green_strain", f.green_strain[0].data(), n, 6));
+VtpSeriesWriter::VtpSeriesWriter(const Network& network, VtkCompression compression)
+    : impl_(new Impl{network, compression, nullptr, nullptr}) {}
+
+VtpSeriesWriter::~VtpSeriesWriter() = default;
+
+void VtpSeriesWriter::write_surface(const std::filesystem::path& file, const ElementFields& f) {
+  const Network& net = impl_->net;
+  const auto n = static_cast<vtkIdType>(f.size());
+  if (n != static_cast<vtkIdType>(net.elements.size()))
+    throw std::logic_error("write_surface: fields of another network");
+  auto& poly = impl_->surface;
+  if (!poly) {  // topology and the constant arrays, once
+    poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPolys(cells(n, 4, 4 * n, [](vtkIdType k) { return k; }));
+    auto region = int_array("region", n), element = int_array("element", n);
+    for (vtkIdType k = 0; k < n; ++k) {
+      region->SetValue(k, static_cast<int>(net.elements[k].region));
+      element->SetValue(k, static_cast<int>(k));
+    }
+    poly->GetCellData()->AddArray(region);
+    poly->GetCellData()->AddArray(element);
   }
-  auto region = int_array("region", n), element = int_array("element", n);
-  for (vtkIdType k = 0; k < n; ++k) {
-    region->SetValue(k, static_cast<int>(net.elements[k].region));
-    element->SetValue(k, static_cast<int>(k));
-  }
-  cd->AddArray(region);
-  cd->AddArray(element);
-  cd->SetActiveScalars("principal_green_strain");
-  if (n > 0) {
-    poly->GetPointData()->AddArray(as_float("displacement", f.displacement[0][0].data(), 4 * n, 3));
+  if (n == 0) {
+    float_points(poly, 0);
+  } else {
+    fill(float_points(poly, 4 * n), f.nodes[0][0].data());
+    vtkCellData* cd = poly->GetCellData();
+    for (const NamedField& q : surface_fields(f)) set_float(cd, q.name, q.values->data(), n, 1);
+    set_float(cd, "normal", f.normal[0].data(), n, 3);
+    set_float(cd, "principal_direction", f.principal_direction[0].data(), n, 3);
+    set_float(cd, "green_strain", f.green_strain[0].data(), n, 6);
+    cd->SetActiveScalars("principal_green_strain");
+    set_float(poly->GetPointData(), "displacement", f.displacement[0][0].data(), 4 * n, 3);
     poly->GetPointData()->SetActiveVectors("displacement");
   }
-  write_polydata(file, poly, compression);
+  write_polydata(file, poly, impl_->compression);
+}
+
+void VtpSeriesWriter::write_fibres(const std::filesystem::path& file, const Eigen::Matrix3Xd& X,
+                                   const SegmentFields& f) {
+  const Network& net = impl_->net;
+  const auto ns = static_cast<vtkIdType>(net.segments.size());
+  if (X.cols() != net.num_points() || static_cast<vtkIdType>(f.stretch.size()) != ns)
+    throw std::logic_error("write_fibres: positions or fields of another network");
+  auto& poly = impl_->fibres;
+  if (!poly) {
+    poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetLines(cells(ns, 2, X.cols(), [&net](vtkIdType k) {
+      const Segment& s = net.segments[k / 2];
+      return k % 2 ? s.j : s.i;
+    }));
+    auto chord = int_array("chord", ns);  // -1: a leaflet segment
+    chord->FillValue(-1);
+    for (std::size_t c = 0; c < net.chords.size(); ++c)
+      for (Index s : net.chords[c].segments) chord->SetValue(s, static_cast<int>(c));
+    poly->GetCellData()->AddArray(chord);
+  }
+  fill(float_points(poly, X.cols()), X.data());
+  vtkCellData* cd = poly->GetCellData();
+  set_float(cd, "stretch", f.stretch.data(), ns, 1);
+  set_float(cd, "force", f.force.data(), ns, 1);
+  set_float(cd, "stress", f.stress.data(), ns, 1);
+  cd->SetActiveScalars("stretch");
+  float* u = float_array(poly->GetPointData(), "displacement", X.cols(), 3)->GetPointer(0);
+  for (Eigen::Index p = 0; p < X.cols(); ++p)
+    for (int d = 0; d < 3; ++d) u[3 * p + d] = static_cast<float>(X(d, p) - net.points(d, p));
+  write_polydata(file, poly, impl_->compression);
+}
+
+void write_surface_vtp(const std::filesystem::path& file, const Network& net,
+                       const ElementFields& f, VtkCompression compression) {
+  VtpSeriesWriter(net, compression).write_surface(file, f);
 }
 
 void write_fibres_vtp(const std::filesystem::path& file, const Network& net,
                       const Eigen::Matrix3Xd& X, const SegmentFields& f,
                       VtkCompression compression) {
-  const auto ns = static_cast<vtkIdType>(net.segments.size());
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(float_points(X.data(), X.cols()));
-  poly->SetLines(cells(ns, 2, X.cols(), [&net](vtkIdType k) {
-    const Segment& s = net.segments[k / 2];
-    return k % 2 ? s.j : s.i;
-  }));
-
-  vtkCellData* cd = poly->GetCellData();
-  cd->AddArray(as_float("stretch", f.stretch.data(), ns, 1));
-  cd->AddArray(as_float("force", f.force.data(), ns, 1));
-  cd->AddArray(as_float("stress", f.stress.data(), ns, 1));
-  auto chord = int_array("chord", ns);  // -1: a leaflet segment
-  chord->FillValue(-1);
-  for (std::size_t c = 0; c < net.chords.size(); ++c)
-    for (Index s : net.chords[c].segments) chord->SetValue(s, static_cast<int>(c));
-  cd->AddArray(chord);
-  cd->SetActiveScalars("stretch");
-
-  vtkNew<vtkFloatArray> u;
-  u->SetName("displacement");
-  u->SetNumberOfComponents(3);
-  u->SetNumberOfTuples(X.cols());
-  float* out = u->GetPointer(0);
-  for (Eigen::Index p = 0; p < X.cols(); ++p)
-    for (int d = 0; d < 3; ++d) out[3 * p + d] = static_cast<float>(X(d, p) - net.points(d, p));
-  poly->GetPointData()->AddArray(u);
-  write_polydata(file, poly, compression);
+  VtpSeriesWriter(net, compression).write_fibres(file, X, f);
 }
 
 FluidSlice read_fluid_slice(const std::filesystem::path& vti, int normal_axis, double at) {

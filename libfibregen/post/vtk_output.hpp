@@ -6,6 +6,7 @@
 #include "post/element_fields.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,25 @@ void write_surface_vtp(const std::filesystem::path& file, const Network& network
 void write_fibres_vtp(const std::filesystem::path& file, const Network& network,
                       const Eigen::Matrix3Xd& X, const SegmentFields& fields,
                       VtkCompression compression);
+
+// Writes the two files of each frame of a series, keeping the VTK datasets (topology built
+// once, value arrays refilled) from frame to frame: at 1e6 elements, allocating ~400 MB of
+// fresh arrays per frame costs as much in page faults as the writing itself.
+class VtpSeriesWriter {
+ public:
+  VtpSeriesWriter(const Network& network, VtkCompression compression);
+  ~VtpSeriesWriter();
+  VtpSeriesWriter(const VtpSeriesWriter&) = delete;
+  VtpSeriesWriter& operator=(const VtpSeriesWriter&) = delete;
+
+  void write_surface(const std::filesystem::path& file, const ElementFields& fields);
+  void write_fibres(const std::filesystem::path& file, const Eigen::Matrix3Xd& X,
+                    const SegmentFields& fields);
+
+ private:
+  struct Impl;  // VTK objects, inside vtk_output.cpp
+  std::unique_ptr<Impl> impl_;
+};
 
 // The speed |u| of a fluid snapshot (.vti from ibsolve, array "velocity", point or cell
 // data) on the grid plane normal to axis `normal_axis` (0 x, 1 y, 2 z) nearest to the

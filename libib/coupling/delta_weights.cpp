@@ -30,15 +30,18 @@ void compute_point_weights(const Grid& grid, const Eigen::Matrix3Xd& X, ThreadPo
       std::int32_t* idx = W.idx.data() + 3 * S * p;
       for (int d = 0; d < 3; ++d) {
         const double s = X(d, p) * inv_h[d];  // position in grid units
-        if (!std::isfinite(s) || std::abs(s) > 1.0e9) {
+        if (!(std::abs(s) < 1.0e9)) {  // also catches NaN
           finite.store(false, std::memory_order_relaxed);
           continue;
         }
         const int first = Kernel::first_node(s);
         Kernel::weights(s - first - offset, w + S * d);
         const int n = grid.n[std::size_t(d)];
-        int i = first % n;
-        if (i < 0) i += n;
+        int i = first;  // wrapped into [0, n); the division only for points outside the box
+        if (i < 0 || i >= n) {
+          i %= n;
+          if (i < 0) i += n;
+        }
         for (int a = 0; a < S; ++a, i = (i + 1 == n) ? 0 : i + 1) idx[S * d + a] = i * stride[d];
       }
     }

@@ -1,5 +1,6 @@
 #include "fluid/navier_stokes_fft.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -81,27 +82,41 @@ void NavierStokesFft::project_spectral(Factor factor) {
   });
 }
 
+namespace {
+
+// The skew-symmetric convective flux of one direction d into component a over n nodes of a
+// row: o += q [u_d (a_p - a_m) + d_p a_p - d_m a_m], with a_p / a_m (d_p / d_m) the values
+// of u_a (u_d) at the +d / -d neighbours. Plain contiguous loops: they vectorise.
+void add_convective_flux(double* o, const double* dc, const double* dp, const double* dm,
+                         const double* ap, const double* am, double q, int n) {
+  for (int i = 0; i < n; ++i) o[i] += q * (dc[i] * (ap[i] - am[i]) + dp[i] * ap[i] - dm[i] * am[i]);
+}
+
+}  // namespace
+
 void NavierStokesFft::convection(const VectorField& u, VectorField& N) {
   const Grid& g = grid();
   if (N.size() != g.size()) N = VectorField(g);
   const int nx = g.n[0];
   const double q[3] = {0.25 / g.h(0), 0.25 / g.h(1), 0.25 / g.h(2)};
-  const double* U[3] = {u[0].data(), u[1].data(), u[2].data()};
-  double* out[3] = {N[0].data(), N[1].data(), N[2].data()};
   for_each_row(g, pool_, [&](const RowNeighbours& r) {
-    for (int i = 0; i < nx; ++i) {
-      const Index c = r.row + i;
-      // neighbour nodes +e_d and -e_d
-      const Index plus[3] = {r.row + (i + 1 == nx ? 0 : i + 1), r.yp + i, r.zp + i};
-      const Index minus[3] = {r.row + (i == 0 ? nx - 1 : i - 1), r.ym + i, r.zm + i};
-      for (int a = 0; a < 3; ++a) {
-        double sum = 0.0;
-        for (int d = 0; d < 3; ++d) {
-          const double up = U[a][plus[d]], um = U[a][minus[d]];
-          // u_d (u_a+ - u_a-) + (u_d+ u_a+ - u_d- u_a-), over 4 h_d
-          sum += q[d] * (U[d][c] * (up - um) + U[d][plus[d]] * up - U[d][minus[d]] * um);
-        }
-        out[a][c] = sum;
+    for (int a = 0; a < 3; ++a) {
+      double* o = N[a].data() + r.row;
+      const double* ua = u[a].data();
+      std::fill(o, o + nx, 0.0);
+      // y and z: the neighbour rows
+      const Index plus[3] = {0, r.yp, r.zp}, minus[3] = {0, r.ym, r.zm};
+      for (int d = 1; d < 3; ++d) {
+        const double* ud = u[d].data();
+        add_convective_flux(o, ud + r.row, ud + plus[d], ud + minus[d], ua + plus[d], ua + minus[d], q[d], nx);
+      }
+      // x: interior nodes shifted by one, the two end nodes wrapped
+      const double* ux = u[0].data() + r.row;
+      const double* ar = ua + r.row;
+      add_convective_flux(o + 1, ux + 1, ux + 2, ux, ar + 2, ar, q[0], nx - 2);
+      for (int i : {0, nx - 1}) {
+        const int ip = i + 1 == nx ? 0 : i + 1, im = i == 0 ? nx - 1 : i - 1;
+        o[i] += q[0] * (ux[i] * (ar[ip] - ar[im]) + ux[ip] * ar[ip] - ux[im] * ar[im]);
       }
     }
   });
@@ -114,20 +129,24 @@ void NavierStokesFft::advance(const VectorField& u, const VectorField& g, double
   const int nx = gr.n[0];
   const double w[3] = {a / (gr.h(0) * gr.h(0)), a / (gr.h(1) * gr.h(1)), a / (gr.h(2) * gr.h(2))};
   const double centre = 1.0 - 2.0 * (w[0] + w[1] + w[2]);
-  // rhs = (I + a L) u + dt g, with the 7-point L.
-  for (int d = 0; d < 3; ++d) {
-    const double* U = u[d].data();
-    const double* G = g[d].data();
-    double* R = rhs_[d].data();
-    for_each_row(gr, pool_, [&](const RowNeighbours& r) {
-      for (int i = 0; i < nx; ++i) {
-        const Index c = r.row + i;
-        const Index xp = r.row + (i + 1 == nx ? 0 : i + 1), xm = r.row + (i == 0 ? nx - 1 : i - 1);
-        R[c] = centre * U[c] + w[0] * (U[xp] + U[xm]) + w[1] * (U[r.yp + i] + U[r.ym + i]) +
-               w[2] * (U[r.zp + i] + U[r.zm + i]) + dt * G[c];
+  // rhs = (I + a L) u + dt g, with the 7-point L (contiguous loops along x, ends wrapped).
+  for_each_row(gr, pool_, [&](const RowNeighbours& r) {
+    for (int d = 0; d < 3; ++d) {
+      const double* U = u[d].data();
+      const double* G = g[d].data() + r.row;
+      const double* C = U + r.row;
+      const double *Yp = U + r.yp, *Ym = U + r.ym, *Zp = U + r.zp, *Zm = U + r.zm;
+      double* R = rhs_[d].data() + r.row;
+      for (int i = 1; i < nx - 1; ++i)
+        R[i] = centre * C[i] + w[0] * (C[i + 1] + C[i - 1]) + w[1] * (Yp[i] + Ym[i]) +
+               w[2] * (Zp[i] + Zm[i]) + dt * G[i];
+      for (int i : {0, nx - 1}) {
+        const int ip = i + 1 == nx ? 0 : i + 1, im = i == 0 ? nx - 1 : i - 1;
+        R[i] = centre * C[i] + w[0] * (C[ip] + C[im]) + w[1] * (Yp[i] + Ym[i]) + w[2] * (Zp[i] + Zm[i]) +
+               dt * G[i];
       }
-    });
-  }
+    }
+  });
   fft_.forward(rhs_, spectral_);
   const double inv_n = 1.0 / double(gr.size());
   project_spectral([&](double lambda) { return inv_n / (1.0 - a * lambda); });

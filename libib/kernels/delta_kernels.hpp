@@ -25,6 +25,13 @@
 
 namespace ib {
 
+// floor(s) as an int for |s| < 2^31, without the libm call that std::floor becomes on
+// baseline x86-64 (no SSE4.1 rounding instruction); the weights loop calls it 3x per point.
+inline int floor_to_int(double s) {
+  const int i = int(s);
+  return i - (s < double(i) ? 1 : 0);
+}
+
 // Peskin's 4-point kernel (Peskin 2002, Eq. 6.27).
 struct Ib4Kernel {
   static constexpr int support = 4;
@@ -35,7 +42,7 @@ struct Ib4Kernel {
     if (r < 2.0) return (5.0 - 2.0 * r - std::sqrt(-7.0 + 12.0 * r - 4.0 * r * r)) / 8.0;
     return 0.0;
   }
-  static int first_node(double s) { return int(std::floor(s)) - 1; }
+  static int first_node(double s) { return floor_to_int(s) - 1; }
   // d in [0, 1): distance of the point from node first_node + 1.
   static void weights(double d, double* w) {
     const double q = std::sqrt(1.0 + 4.0 * d - 4.0 * d * d);
@@ -56,7 +63,7 @@ struct Ib3Kernel {
     if (r < 1.5) return (5.0 - 3.0 * r - std::sqrt(1.0 - 3.0 * (1.0 - r) * (1.0 - r))) / 6.0;
     return 0.0;
   }
-  static int first_node(double s) { return int(std::floor(s + 0.5)) - 1; }
+  static int first_node(double s) { return floor_to_int(s + 0.5) - 1; }
   // d in [-1/2, 1/2): distance of the point from its nearest node first_node + 1.
   static void weights(double d, double* w) {
     const double q = std::sqrt(1.0 - 3.0 * d * d);
@@ -73,7 +80,7 @@ struct Ib6Kernel {
   static constexpr int support = 6;
   static constexpr KernelType type = KernelType::ib6;
   static constexpr double K = 59.0 / 60.0 - 0.26925824035672520;  // sqrt(29)/20
-  static int first_node(double s) { return int(std::floor(s)) - 2; }
+  static int first_node(double s) { return floor_to_int(s) - 2; }
   // d in [0, 1): distance of the point from node first_node + 2. w[a] = phi(d + 2 - a).
   static void weights(double d, double* w) {
     // phi(d - 3) solves a quadratic (BPY 2016, Sec. 3); the others follow linearly from it.
@@ -113,7 +120,7 @@ struct BSpline4Kernel {
     if (r < 2.0) return (2.0 - r) * (2.0 - r) * (2.0 - r) / 6.0;
     return 0.0;
   }
-  static int first_node(double s) { return int(std::floor(s)) - 1; }
+  static int first_node(double s) { return floor_to_int(s) - 1; }
   static void weights(double d, double* w) {
     const double e = 1.0 - d;
     w[0] = e * e * e / 6.0;

@@ -5,6 +5,7 @@
 // The symbolic analysis is reused while the sparsity pattern stays the same.
 
 #include <Eigen/SparseCholesky>
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseLU>
 
 #include <vector>
@@ -26,7 +27,7 @@ class LinearSolve {
   bool same_pattern(const Eigen::SparseMatrix<double>& A) const;
 
   LinearSolver kind_;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::AMDOrdering<int>> lu_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   bool analysed_ = false;
   std::vector<int> outer_, inner_;  // pattern of the last analysed matrix

@@ -8,3 +8,8 @@ ib_add_test(NAME test_fibregen_cli SOURCES test_fibregen_cli.cpp LIBS fg::networ
 target_compile_definitions(test_fibregen_cli PRIVATE FIBREGEN_EXE="$<TARGET_FILE:fibregen>")
 add_dependencies(test_fibregen_cli fibregen)
 # end fibregen (issue 3)
+# ibsolve (issue 4)
+ib_add_test(NAME test_ibsolve_cli SOURCES test_ibsolve_cli.cpp LIBS ib_test_membrane_case fg::network nlohmann_json::nlohmann_json)
+target_compile_definitions(test_ibsolve_cli PRIVATE IBSOLVE_EXE="$<TARGET_FILE:ibsolve>")
+add_dependencies(test_ibsolve_cli ibsolve)
+# end ibsolve (issue 4)

@@ -21,7 +21,9 @@ struct RelaxResult {
   double aspect0 = 0.0, aspect_end = 0.0;
   double volume_change = 0.0;   // (V_end - V_0) / V_0
   double radius_error = 0.0;    // mean radius at the end / radius of the sphere of V_end - 1
-  bool monotone = true;         // the aspect ratio never grew between frames
+  // The aspect ratio fell at every frame until within 1 % of 1, and stayed within 1 % after
+  // (near the sphere a slight overshoot of ~0.3 % decays slowly: Oh ~ 1 is not overdamped).
+  bool monotone = true;
 };
 
 RelaxResult run_case(int grid, int steps, bool print) {
@@ -56,7 +58,7 @@ RelaxResult run_case(int grid, int steps, bool print) {
     const double radius = ib::test::mean_radius(f.points);
     if (print) std::printf("              %8.4f  %7.4f  %+10.3e  %8.5f\n", f.time, aspect, V / V0 - 1, radius / R_eq);
     if (info.step == 0) r.aspect0 = aspect;
-    r.monotone = r.monotone && aspect <= previous + 1e-12;
+    r.monotone = r.monotone && (previous > 1.01 ? aspect < previous : aspect < 1.01);
     previous = aspect;
     r.aspect_end = aspect;
     r.volume_change = V / V0 - 1;
@@ -70,7 +72,7 @@ TEST(EllipsoidRelaxation, BecomesTheSphereOfItsVolume) {
   const auto r = run_case(16, 300, true);
   EXPECT_NEAR(r.aspect0, 1.3 * std::sqrt(1.3), 0.02);  // the sampled ellipsoid's semi-axis ratio
   EXPECT_TRUE(r.monotone);
-  EXPECT_LT(r.aspect_end, 1.03);
+  EXPECT_LT(r.aspect_end, 1.01);
   EXPECT_LT(std::abs(r.volume_change), 0.02);
   // The fibre points of a cubed sphere are not all at one radius (the sampled sphere is not
   // a perfect one): within 1 %.

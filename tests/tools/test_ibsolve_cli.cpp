@@ -1,0 +1,180 @@
+// The ibsolve command: exit codes (0 success, 1 bad input or blow-up, 2 bad command line),
+// the default results folder, --resume through the command line, and mode "static"
+// (structure only) whose equilibrium balances the pressure it was given.
+
+#include "membrane_case.hpp"
+
+#include "network/frame_io.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct ToolRun {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// 'path', for the shell (built by appends: GCC 12's -Wrestrict misfires on "'" + s + "'").
+std::string quoted(const fs::path& p) {
+  std::string q(1, '\'');
+  q += p.string();
+  q += '\'';
+  return q;
+}
+
+ToolRun ibsolve(const std::string& args, const fs::path& dir) {
+  const auto log = dir / "ibsolve.log";
+  const std::string cmd = std::string(IBSOLVE_EXE) + " " + args + " > '" + log.string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(log)};
+}
+
+class IbsolveCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string name = "cli_";
+    name += ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir = ib::test::fresh_test_dir(name);
+    ib::test::MembraneSpec spec;
+    spec.n = 6;
+    scene = ib::test::membrane_scene(dir, ib::test::membrane_network(spec), 0.04, 16, 1e-4, 10e-4, 5e-4);
+  }
+  std::string scene_arg() const { return quoted(dir / "scene.json"); }
+
+  void expect_scene_error(json s, const std::string& key) {
+    ib::test::write_scene(dir, s);
+    const auto r = ibsolve(scene_arg() + " --fft-planning estimate", dir);
+    std::printf("    exit %d: %s", r.code, r.output.c_str());
+    EXPECT_EQ(r.code, 1);
+    std::string expected = "scene.json: ";  // (not "..." + key: GCC 12's -Wrestrict misfires)
+    expected += key;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+  }
+
+  fs::path dir;
+  json scene;
+};
+
+TEST_F(IbsolveCli, HelpVersionAndBadArguments) {
+  auto r = ibsolve("--help", dir);
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("--resume"), std::string::npos);
+  r = ibsolve("--version", dir);
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("ibsolve 0."), std::string::npos) << r.output;
+  EXPECT_EQ(ibsolve("", dir).code, 2);
+  EXPECT_EQ(ibsolve(scene_arg() + " --frobnicate", dir).code, 2);
+  EXPECT_EQ(ibsolve(scene_arg() + " --threads 0", dir).code, 2);
+  EXPECT_EQ(ibsolve(scene_arg() + " --fft-planning fast", dir).code, 2);
+  EXPECT_FALSE(fs::exists(dir / "scene.results"));
+}
+
+TEST_F(IbsolveCli, SceneErrorsExitOneNamingFileAndKey) {
+  auto s = scene;
+  s["fluid"]["visocsity"] = 1;
+  expect_scene_error(s, "fluid.visocsity: unknown key");
+  s = scene;
+  s["time"]["dt"] = "1e-4";
+  expect_scene_error(s, "time.dt: expected a number");
+  s = scene;
+  s["structures"][0]["network"] = "absent.json";
+  expect_scene_error(s, "structures[0].network: network file \"absent.json\" not found");
+  s = scene;
+  s["fluid"]["grid"] = {16, 0, 16};
+  expect_scene_error(s, "fluid.grid[1]");
+  s = scene;
+  s["loads"] = json::array({{{"type", "pressure"}, {"region", "leaflet"}, {"value", 1.0}}});
+  expect_scene_error(s, "loads[0].region: no network has a region \"leaflet\"");
+  const auto r = ibsolve(quoted(dir / "missing.json"), dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("missing.json: cannot open scene file"), std::string::npos) << r.output;
+}
+
+TEST_F(IbsolveCli, RunsIntoTheDefaultFolderAndResumes) {
+  auto r = ibsolve(scene_arg() + " --fft-planning estimate --quiet", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto results = dir / "scene.results";
+  const auto run = json::parse(slurp(results / "run.json"));
+  EXPECT_EQ(run["status"], "completed");
+  EXPECT_EQ(run["steps"], 10);
+  EXPECT_EQ(run["scene"]["fluid"]["grid"], json({16, 16, 16}));
+  EXPECT_EQ(fg::list_frames(results).size(), 3u);
+  EXPECT_EQ(slurp(results / "probes.csv").substr(0, 15), "time,p_in,p_out");
+
+  auto s = scene;
+  s["time"]["checkpoint_every"] = 4;
+  ib::test::write_scene(dir, s);
+  r = ibsolve(scene_arg() + " --fft-planning estimate -q -o '" + (dir / "split").string() + "' --stop-after 6", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = ibsolve(scene_arg() + " --fft-planning estimate -q --resume '" + (dir / "split").string() + "'", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto a = fg::list_frames(results), b = fg::list_frames(dir / "split");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(slurp(a[k].path), slurp(b[k].path)) << k;
+  EXPECT_EQ(slurp(results / "probes.csv"), slurp(dir / "split" / "probes.csv"));
+  EXPECT_EQ(ibsolve(scene_arg() + " --resume " + quoted(dir / "nothing"), dir).code, 1);
+}
+
+TEST_F(IbsolveCli, BlowUpExitsOne) {
+  ib::test::MembraneSpec spec;
+  spec.n = 6;
+  spec.E = 1e7;
+  auto s = ib::test::membrane_scene(dir, ib::test::membrane_network(spec), 0.04, 16, 1e-3, 0.1, 1e-2);
+  const auto r = ibsolve(scene_arg() + " --fft-planning estimate -q", dir);
+  std::printf("    exit %d: %s", r.code, r.output.c_str());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("blow-up at step"), std::string::npos);
+  EXPECT_NE(r.output.find("stiffest spring"), std::string::npos);
+  EXPECT_EQ(json::parse(slurp(dir / "scene.results" / "run.json"))["status"], "failed");
+}
+
+TEST_F(IbsolveCli, StaticModeBalancesThePressure) {
+  // An unstressed sphere (rest lengths = lengths) inflated by 2 Pa from inside: at the
+  // equilibrium the springs' inward force per area is the pressure (Laplace's law again).
+  ib::test::MembraneSpec spec;
+  spec.n = 8;
+  spec.rest_factor = 1.0;
+  const auto net = ib::test::membrane_network(spec);
+  ib::test::membrane_scene(dir, net, 0.04, 16, 1e-4, 1e-3, 1e-3);
+  const double p = 2.0;
+  const json s = {{"mode", "static"},
+                  {"structures", json::array({{{"network", "membrane.json"}}})},
+                  {"loads", json::array({{{"type", "pressure"}, {"region", "membrane"}, {"value", p},
+                                          {"ramp", 1.0}, {"side", "along-normal"}}})}};
+  ib::test::write_scene(dir, s);
+  const auto r = ibsolve(scene_arg() + " -q", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto results = dir / "scene.results";
+  const auto run = json::parse(slurp(results / "run.json"));
+  EXPECT_EQ(run["status"], "completed");
+  const auto frames = fg::list_frames(results);
+  ASSERT_EQ(frames.size(), 2u);
+  const auto eq = fg::read_frame(frames.back().path);
+  const double R0 = ib::test::mean_radius(net.points), R = ib::test::mean_radius(eq.points);
+  const double jump = ib::test::membrane_pressure_jump(net, eq.points);
+  std::printf("    static: %d Newton iterations, residual %.3e N; R %.4f -> %.4f mm; spring force "
+              "per area %.5f Pa for p = %.1f Pa (rel. error %+.2e)\n",
+              run["static"]["iterations"].get<int>(), run["static"]["residual"].get<double>(),
+              R0 * 1e3, R * 1e3, jump, p, jump / p - 1);
+  EXPECT_GT(R, R0);  // "along-normal" with outward normals inflates
+  EXPECT_NEAR(jump / p, 1.0, 0.02);
+}
+
+}  // namespace
