@@ -1,9 +1,7 @@
 // Network file I/O at scale (issue 2): write and read a network of 1e6 points, 2e6 segments
-// and 5e5 elements as JSON and as CBOR, with nlohmann's DOM parse of the same files as the
-// reference the streaming reader replaces.
-//
-// Two references from nlohmann's own code, on the same files: its SAX parser with a handler
-// that does nothing (the floor for any reader built on it) and its DOM parse.
+// and 5e5 elements as JSON and as CBOR. Two references from nlohmann's own code run on the
+// same files: its SAX parser with a handler that does nothing (the floor for any reader
+// built on it) and its DOM parse (what the streaming reader replaces).
 //
 // Time: Google Benchmark, one iteration per repetition; run with --benchmark_repetitions=5
 // and quote the medians. Peak memory: each case also runs once in a fresh child process
@@ -13,6 +11,7 @@
 //   bench_network_io --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
 // Files go to $FG_BENCH_DIR (default: the system temp folder), ~0.4 GB in all.
+#include "network/chunked_file.hpp"  // the reader's input, for the SAX floor
 #include "network/network_io.hpp"
 
 #include <benchmark/benchmark.h>
@@ -104,13 +103,13 @@ fs::path input_file(std::string_view ext) {
 }
 
 nlohmann::json dom_read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes(fs::file_size(file), '\0');
+  std::ifstream(file, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   return file.extension() == ".json" ? nlohmann::json::parse(bytes) : nlohmann::json::from_cbor(bytes);
 }
 
-// nlohmann's SAX parser with a handler that does nothing, over the file in memory: the
-// floor for any reader built on it.
+// nlohmann's SAX parser with a handler that does nothing, fed by the reader's own chunked
+// input: the floor for any reader built on nlohmann.
 struct NullSax : nlohmann::json_sax<nlohmann::json> {
   bool null() override { return true; }
   bool boolean(bool) override { return true; }
@@ -128,12 +127,11 @@ struct NullSax : nlohmann::json_sax<nlohmann::json> {
 };
 
 bool sax_floor(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fg::ChunkedFile input(file);
   NullSax sax;
   const auto format = file.extension() == ".json" ? nlohmann::json::input_format_t::json
                                                    : nlohmann::json::input_format_t::cbor;
-  return nlohmann::json::sax_parse(bytes, &sax, format);
+  return nlohmann::json::sax_parse(fg::ByteIterator(input), fg::ByteIterator(), &sax, format);
 }
 
 // ---- peak memory in a fresh process ---------------------------------------------------------

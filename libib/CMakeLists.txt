@@ -43,10 +43,25 @@ add_library(ib::statics ALIAS ib_statics)
 target_include_directories(ib_statics PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ib_statics PUBLIC ib::forces Eigen3::Eigen PRIVATE fmt::fmt ib_warnings)
 
+# ---- ib::flow: flow driving in a tube (waveform, forcing zone, wall) and its probes (issue 7) ----
+add_library(ib_flow
+  flow/flow_waveform.cpp
+  flow/tube_section.cpp
+  flow/flow_forcing.cpp
+  probes/section_probes.cpp
+  probes/orifice_area.cpp
+  probes/valve_events.cpp
+  probes/flow_probes.cpp
+)
+add_library(ib::flow ALIAS ib_flow)
+target_include_directories(ib_flow PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(ib_flow PUBLIC ib::core fg::network Eigen3::Eigen PRIVATE fmt::fmt ib_warnings)
+
 # ---- ib::run: scene file, output (frames, probes, snapshots, checkpoints), the driver ----
 add_library(ib_run
   scene/json_reader.cpp
   scene/scene.cpp
+  scene/flow_scene.cpp
   output/checkpoint_io.cpp
   output/results_folder.cpp
   output/progress_line.cpp
@@ -61,5 +76,5 @@ add_library(ib_run
 add_library(ib::run ALIAS ib_run)
 target_include_directories(ib_run PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ib_run
-  PUBLIC ib::core ib::forces ib::statics fg::network Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC ib::core ib::forces ib::statics ib::flow fg::network Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt spdlog::spdlog ib_version VTK::IOXML VTK::CommonCore VTK::CommonDataModel ib_warnings)

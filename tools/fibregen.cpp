@@ -23,7 +23,10 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 
 namespace {
@@ -47,6 +50,19 @@ struct Options {
   double grid_spacing = 0.0;  // [m]
   bool quiet = false;
 };
+
+// A 1e6-quad mesh makes ~0.5 GB of arrays, first touched page by page; on this kind of VM a
+// 4 KiB page fault is expensive, and they were half of fibregen's CPU time (2.6 s of 5.0 s;
+// docs/benchmarks.md). glibc backs large malloc blocks with transparent huge pages when its
+// hugetlb tunable is set, which it reads only at start-up: for a large mesh, re-run once
+// with it set. Small meshes skip this (the extra start-up would cost more than it saves).
+void use_huge_pages_for_large_mesh(const std::filesystem::path& mesh, char** argv) {
+  std::error_code ec;
+  if (std::getenv("GLIBC_TUNABLES") != nullptr || std::filesystem::file_size(mesh, ec) < (32u << 20) || ec) return;
+  ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+  ::execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
+  ::unsetenv("GLIBC_TUNABLES");
+}
 
 void log_all(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) spdlog::warn("{}", w);
@@ -125,6 +141,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  use_huge_pages_for_large_mesh(o.mesh, argv);
   spdlog::set_default_logger(spdlog::stderr_color_mt("fibregen"));  // stdout stays free
   spdlog::set_pattern("%^%l%$: %v");
   spdlog::set_level(o.quiet ? spdlog::level::warn : spdlog::level::info);

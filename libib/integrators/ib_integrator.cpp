@@ -196,9 +196,15 @@ void IbIntegrator::step(IbState& s, double dt) {
   m.prepare_split(s.X);
   m.ensure_fixed_weights(s.X);
 
-  // U^n = J(X^n) u^n;  X^{n+1/2} = X^n + dt/2 U^n
-  m.moving_weights(s.X, m.w_moving);
-  m.interpolate_moving(s.u, m.w_moving, m.U);
+  // U^n = J(X^n) u^n (or U^{n-1/2});  X^{n+1/2} = X^n + dt/2 U^n
+  const bool extrapolate = m.params.predictor == Predictor::extrapolate &&
+                           s.velocity_prev.cols() == Index(m.all_move() ? s.X.cols() : Index(m.moving.size()));
+  if (extrapolate) {
+    m.U = s.velocity_prev;
+  } else {
+    m.moving_weights(s.X, m.w_moving);
+    m.interpolate_moving(s.u, m.w_moving, m.U);
+  }
   m.move(s.X, 0.5 * dt, m.U, m.X_half);
 
   // F^{n+1/2} = F(X^{n+1/2}, t^{n+1/2});  f^{n+1/2} / rho = S(X^{n+1/2}) F / rho (+ body force)
@@ -221,6 +227,7 @@ void IbIntegrator::step(IbState& s, double dt) {
   m.move(s.X, dt, m.U, m.X_half);
   std::swap(s.X, m.X_half);
 
+  if (m.params.predictor == Predictor::extrapolate) s.velocity_prev = m.U;
   if (m.params.convection) std::swap(s.convection_prev, m.N);
   s.t += dt;
   ++s.step;

@@ -4,7 +4,8 @@
 // convection for the fluid (docs/numerics.md has the equations). One step reads
 //
 //   U^n       = J(X^n) u^n                                    interpolate
-//   X^{n+1/2} = X^n + dt/2 U^n                                 move points (predictor)
+//   X^{n+1/2} = X^n + dt/2 U^n                                 move points (predictor;
+//                                                              or U^{n-1/2}, see Predictor)
 //   F^{n+1/2} = sum of the force models at X^{n+1/2}           forces       (Eq. 2)
 //   f^{n+1/2} = S(X^{n+1/2}) F^{n+1/2} (+ body force)          spread       (Eq. 3)
 //   rho [(u^{n+1}-u^n)/dt + 3/2 N(u^n) - 1/2 N(u^{n-1})]
@@ -31,6 +32,13 @@
 
 namespace ib {
 
+// Where the forces of a step are evaluated, X^{n+1/2} = X^n + dt/2 U:
+//   interpolate  U = J(X^n) u^n (Peskin's midpoint predictor; the default)
+//   extrapolate  U = U^{n-1/2}, the velocity the points moved with in the previous step,
+//                i.e. X^{n+1/2} = (3 X^n - X^{n-1}) / 2: also second order, and saves one
+//                weight computation and one interpolation per step (docs/numerics.md).
+enum class Predictor { interpolate, extrapolate };
+
 struct IbParams {
   double density = 1000.0;    // rho [kg/m^3]
   double viscosity = 1.0e-3;  // dynamic viscosity mu [Pa s]
@@ -38,6 +46,7 @@ struct IbParams {
   KernelType kernel = KernelType::ib4;
   int threads = 1;            // worker threads (1 = everything on the calling thread)
   FftPlanning fft_planning = FftPlanning::measure;
+  Predictor predictor = Predictor::interpolate;
   // Points whose positions never change (e.g. fixed wall points). They are not advected,
   // their delta weights are computed once, and their forces are still spread.
   std::vector<Index> fixed_points;
@@ -53,6 +62,9 @@ struct IbState {
   // Empty (size 0) before the first step and when convection is off; the first step then
   // uses N(u^{-1}) := N(u^0).
   VectorField convection_prev;
+  // Predictor::extrapolate only: U^{n-1/2} of the moving points (3 x #moving, in point
+  // order, fixed points left out) [m/s]; empty before the first step and otherwise.
+  Eigen::Matrix3Xd velocity_prev;
 };
 
 // A state at rest: t = 0, the given points, u = 0.

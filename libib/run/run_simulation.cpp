@@ -1,10 +1,12 @@
 #include "run/run_simulation.hpp"
 
+#include "flow/flow_forcing.hpp"
 #include "integrators/ib_integrator.hpp"
 #include "network/input_error.hpp"
 #include "output/progress_line.hpp"
 #include "output/results_folder.hpp"
 #include "output/vti_writer.hpp"
+#include "probes/flow_probes.hpp"
 #include "run/blowup_guard.hpp"
 #include "run/run_json.hpp"
 #include "run/run_static.hpp"
@@ -54,6 +56,7 @@ std::vector<std::string> probe_columns(const Scene& scene) {
     else
       for (const char* c : {"_u", "_v", "_w"}) cols.push_back(p.name + c);
   }
+  for (auto& c : flow_probe_columns(scene.flow_probes)) cols.push_back(std::move(c));
   return cols;
 }
 
@@ -65,8 +68,8 @@ json checkpoint_metadata(const Scene& scene, const Grid& grid, Index num_points,
 
 class Outputs {
  public:
-  Outputs(const Scene& scene, ResultsFolder& folder, IbIntegrator& integ)
-      : scene_(scene), folder_(folder), integ_(integ) {
+  Outputs(const Scene& scene, ResultsFolder& folder, IbIntegrator& integ, FlowProbes* flow)
+      : scene_(scene), folder_(folder), integ_(integ), flow_(flow) {
     for (const auto& p : scene.probes) {
       auto& at = p.type == ProbeType::pressure ? pressure_at_ : velocity_at_;
       at.conservativeResize(3, at.cols() + 1);
@@ -76,10 +79,11 @@ class Outputs {
 
   void write(const IbState& s, const GuardSample& g, bool snapshot) {
     folder_.write_frame(fg::Frame{s.t, s.step, s.X});
-    const bool need_pressure = pressure_at_.cols() > 0 || (snapshot && scene_.snapshots.pressure);
+    const bool need_pressure = pressure_at_.cols() > 0 || (snapshot && scene_.snapshots.pressure) ||
+                               (flow_ && flow_->needs_pressure());
     ScalarField p;
     if (need_pressure) p = integ_.pressure(s);  // 4 FFTs: only when something reads it
-    if (!scene_.probes.empty()) {
+    if (!scene_.probes.empty() || flow_) {
       const Eigen::VectorXd pv = pressure_at_.cols() > 0 ? integ_.interpolate(p, pressure_at_) : Eigen::VectorXd();
       const Eigen::Matrix3Xd uv = velocity_at_.cols() > 0 ? integ_.interpolate(s.u, velocity_at_) : Eigen::Matrix3Xd();
       std::vector<double> row;
@@ -91,6 +95,7 @@ class Outputs {
           ++iv;
         }
       }
+      if (flow_) flow_->append(s.t, &p, s.u, s.X, row);
       folder_.add_probe_row(s.t, row);
     }
     folder_.add_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic});
@@ -116,6 +121,7 @@ class Outputs {
   const Scene& scene_;
   ResultsFolder& folder_;
   IbIntegrator& integ_;
+  FlowProbes* flow_ = nullptr;  // the flow probes (issue 7), null without
   Eigen::Matrix3Xd pressure_at_, velocity_at_;
 };
 
@@ -160,6 +166,18 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   std::vector<const ForceModel*> forces;
   if (!setup.forces.empty()) forces.push_back(&setup.forces);
   IbIntegrator integ(grid, params, forces, opt.wisdom_path);
+  // Flow driving in a tube and its probes (scene "flow" block, flow/flow_forcing.hpp).
+  std::optional<FlowForcing> forcing;
+  if (scene.flow) {
+    forcing.emplace(grid, *scene.flow, params.density, scene.time.dt);
+    integ.set_body_force([&f = *forcing](double t, const VectorField& u, VectorField& out) { f.add(t, u, out); });
+  }
+  std::optional<FlowProbes> flow_probes;
+  if (!scene.flow_probes.empty()) {
+    std::vector<PlacedNetwork> nets;
+    for (const auto& p : setup.structures) nets.push_back({&p.net, p.offset});
+    flow_probes.emplace(grid, scene.flow.value_or(FlowSpec{}), scene.flow_probes, nets, setup.X);
+  }
 
   IbState state;
   double initial_energy = 0.0;
@@ -187,7 +205,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
     initial_energy = integ.kinetic_energy(state) + integ.elastic_energy(state);
   }
   ResultsFolder folder(opt.output_dir, probe_columns(scene), resume_step, state.t);
-  Outputs outputs(scene, folder, integ);
+  Outputs outputs(scene, folder, integ, flow_probes ? &*flow_probes : nullptr);
   BlowupGuard guard(scene.guard, !scene.loads.empty(), initial_energy);
   const auto meta = checkpoint_metadata(scene, grid, setup.X.cols(), initial_energy).dump();
 
@@ -197,9 +215,11 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   const double dt = scene.time.dt;
   const auto& T = scene.time;
   const auto due = [](std::int64_t n, std::int64_t every) { return every > 0 && n % every == 0; };
+  const bool log_to_console = !opt.quiet && !stderr_is_terminal();  // else the progress line
   if (!resume_step) {
     const auto g = sample_of(state, integ, dt);
     outputs.write(state, g, due(0, scene.snapshots.stride));
+    if (log_to_console) spdlog::info("{}", format_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic}));
   }
   times.setup = seconds_since(t_start);
 
@@ -245,12 +265,16 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
     }
     times.checkpoint += seconds_since(t0);
 
-    if (output && !opt.quiet && !stderr_is_terminal()) spdlog::info("{}", format_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic}));
+    if (output && log_to_console) spdlog::info("{}", format_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic}));
     progress.update(n, state.t);
     if (opt.stop_after_step >= 0 && n >= opt.stop_after_step) break;
   }
   progress.finish();
   times.loop = seconds_since(t_loop);
+  if (flow_probes && !opt.quiet)
+    for (const auto& [name, v] : flow_probes->valve_times())
+      spdlog::info("{}: opening times [{}] s, closing times [{}] s (threshold {:.4g} m^2, 10 % of the max)", name,
+                   fmt::join(v.opening, ", "), fmt::join(v.closing, ", "), v.threshold);
 
   // ---- finish ------------------------------------------------------------------------------
   const bool interrupted = summary.ok && state.step < T.num_steps;

@@ -1,6 +1,7 @@
 #include "scene/scene.hpp"
 
 #include "scene/json_reader.hpp"
+#include "scene/flow_scene.hpp"
 
 #include "network/input_error.hpp"
 
@@ -249,8 +250,11 @@ Scene parse_scene(const json& j, const fs::path& file) {
       throw fg::InputError(fmt::format("{}: fluid.grid[{}]: {} cells are fewer than the {}-point kernel's support",
                                        file.string(), d, scene.fluid.grid[d], support));
 
+  if (auto f = r.object("flow")) scene.flow = parse_flow(std::move(*f), base, scene.fluid.box);
   std::set<std::string> probe_names_seen;
   for_each_element(r, "probes", [&](JsonReader e) {
+    if (is_flow_probe(e))
+      return scene.flow_probes.push_back(parse_flow_probe(std::move(e), scene.flow, scene.structures.size(), probe_names_seen));
     const auto path = e.key_path("name");
     auto p = parse_probe(std::move(e), scene.fluid);
     if (!probe_names_seen.insert(p.name).second)
@@ -306,6 +310,8 @@ json scene_to_json(const Scene& s) {
   j["probes"] = json::array();
   for (const auto& p : s.probes)
     j["probes"].push_back({{"name", p.name}, {"type", to_string(p.type)}, {"at", vec_json(p.at)}});
+  for (const auto& p : s.flow_probes) j["probes"].push_back(flow_probe_to_json(p));
+  if (s.flow) j["flow"] = flow_to_json(*s.flow);
   j["initial_velocity"] = {{"type", to_string(s.initial_velocity.type)}};
   if (s.initial_velocity.type == InitialVelocity::taylor_green)
     j["initial_velocity"]["amplitude"] = s.initial_velocity.amplitude;

@@ -11,6 +11,7 @@
 
 #include "forces/pressure_load.hpp"  // RampShape, PressureSide, PressureSplit
 #include "kernels/kernel_type.hpp"   // KernelType
+#include "flow/flow_spec.hpp"          // FlowSpec, FlowProbeSpec (issue 7, docs/scene-format.md "## flow")
 
 #include <array>
 #include <cstdint>
@@ -129,6 +130,8 @@ struct Scene {
   std::vector<LoadSpec> loads;
   GuardSpec guard;
   StaticSpec statics;
+  std::optional<FlowSpec> flow;           // the flow block (scene/flow_scene.hpp)
+  std::vector<FlowProbeSpec> flow_probes;  // probes of type pressure_drop, flow_rate, orifice_area, displacement
 
   bool needs_fluid() const { return mode != RunMode::statics; }
 };

@@ -50,9 +50,11 @@ RelaxationResult relax(const ForceModel& forces, double t, Eigen::Matrix3Xd& X,
     kinetic_prev = kinetic;
     x += v;
     if (options.mass_update_every > 0 && (r.iterations + 1) % options.mass_update_every == 0) {
-      m = gershgorin_masses(forces, X, t);
-      v.setZero();
-      kinetic_prev = 0.0;
+      // New masses for the stiffness the structure has now; the momentum is kept.
+      const Eigen::VectorXd m_new = gershgorin_masses(forces, X, t);
+      v = v.cwiseProduct(m).cwiseQuotient(m_new);
+      m = m_new;
+      kinetic_prev = 0.5 * v.cwiseProduct(m).dot(v);
     }
   }
   return r;

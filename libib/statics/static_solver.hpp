@@ -35,7 +35,7 @@ struct StaticOptions {
   int max_newton_iterations = 40;  // per load step (and per continuation step)
   double tolerance = 1e-9;         // relative residual
   double force_tolerance = 0.0;    // absolute residual [N], added to the relative one
-  LinearSolver linear_solver = LinearSolver::sparse_lu;
+  LinearSolver linear_solver = LinearSolver::bicgstab_ldlt;
   bool dynamic_relaxation = true;  // fall back to it where Newton fails
   int max_relaxation_iterations = 20000;  // per fallback
 };

@@ -12,3 +12,4 @@ ib_add_test(NAME test_mesh_checks SOURCES checks/test_mesh_checks.cpp LIBS fg::f
 ib_add_test(NAME test_fibregen_export SOURCES export/test_export.cpp LIBS fg::fibregen VTK::IOXML)
 # end fibregen (issue 3)
 ib_add_test(NAME test_frame_io SOURCES network/test_frame_io.cpp LIBS fg::network)
+ib_add_test(NAME test_strain_refinement SOURCES post/test_strain_refinement.cpp LIBS fg::post ib::statics LABELS slow)

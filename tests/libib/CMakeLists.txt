@@ -44,3 +44,5 @@ ib_add_test(NAME test_spread_interpolate SOURCES coupling/test_spread_interpolat
 ib_add_test(NAME test_navier_stokes_fft SOURCES fluid/test_navier_stokes_fft.cpp LIBS ib::core fmt::fmt)
 ib_add_test(NAME test_taylor_green SOURCES fluid/test_taylor_green.cpp LIBS ib::core fmt::fmt)
 ib_add_test(NAME test_ib_integrator SOURCES integrators/test_ib_integrator.cpp LIBS ib::core fmt::fmt)
+ib_add_test(NAME test_static_contact SOURCES statics/test_static_contact.cpp
+            LIBS ib::statics ib_test_membrane_cases)

@@ -181,7 +181,7 @@ TEST_F(FibregenCli, MeshReadingErrors) {
   expect_input_error(file("garbage.msh", "no mesh here\n"), cfg, {"garbage.msh"});
   expect_input_error(file("quad9.msh", msh22({{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {1, 0, 0}, {2, 1, 0}, {1, 2, 0}, {0, 1, 0}, {1, 1, 0}},
                                              {"10 1 1 2 3 4 5 6 7 8 9"})),
-                     cfg, {"quad9.msh", "Quadrilateral 9", "surface 'leaflet'"});
+                     cfg, {"quad9.msh", "Quadrilateral 9", "physical group 'leaflet'"});
   expect_input_error(file("pentagon.obj", "v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\nf 1 2 3 4 5\n"), cfg,
                      {"pentagon.obj", "5-vertex polygon"});
   expect_input_error(data / "rectangle.step", cfg, {"rectangle.step", "needs \"mesh_size\""});

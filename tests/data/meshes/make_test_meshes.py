@@ -109,3 +109,12 @@ with open("rectangle.geo", "w") as f:
     f.write('// fibregen test: a 2 x 1 rectangle with named groups, meshed into quads by fibregen\n'
             'SetFactory("OpenCASCADE");\nRectangle(1) = {0, 0, 0, 2, 1};\n'
             'Physical Surface("membrane") = {1};\nPhysical Curve("rim") = {1, 2, 3, 4};\n')
+
+# The same rectangle meshed by gmsh into .msh files, to compare fibregen's own .msh reader with
+# gmsh's: quads in 4.1 and 2.2, and triangles (which fibregen splits) in 2.2.
+quads = ["-setnumber", "Mesh.Algorithm", "6", "-setnumber", "Mesh.RecombineAll", "1",
+         "-setnumber", "Mesh.RecombinationAlgorithm", "3"]
+for out, fmt, extra in [("rectangle_quads_41.msh", "msh41", quads), ("rectangle_quads_22.msh", "msh22", quads),
+                        ("rectangle_triangles_22.msh", "msh22", [])]:
+    subprocess.run(["gmsh", "rectangle.geo", "-2", "-clmax", "0.5", "-format", fmt, "-o", out] + extra, check=True,
+                   capture_output=True)

@@ -115,6 +115,44 @@ TEST(ReadMesh, ObjObjectNamesAreSurfaces) {
   EXPECT_TRUE(warnings.empty());
 }
 
+// fibregen's .msh reader (msh_reader.cpp) against gmsh's: the same quads with the same corners
+// in the same order, the same groups and curves (node numbering may differ).
+void expect_same_as_gmsh(const std::filesystem::path& file) {
+  std::vector<std::string> w1, w2;
+  MeshImportOptions own{1e-3, 0}, gmsh{1e-3, 0};
+  gmsh.gmsh_msh_reader = true;
+  const QuadMesh a = read_mesh(file, own, w1), b = read_mesh(file, gmsh, w2);
+  SCOPED_TRACE(file.filename().string());
+  ASSERT_EQ(a.num_quads(), b.num_quads());
+  double worst = 0;
+  for (MeshIndex q = 0; q < a.num_quads(); ++q) {
+    const auto ca = quad_corners(a, q), cb = quad_corners(b, q);
+    for (int k = 0; k < 4; ++k) worst = std::max(worst, (ca[static_cast<std::size_t>(k)] - cb[static_cast<std::size_t>(k)]).norm());
+  }
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_EQ(a.quad_surface, b.quad_surface);
+  EXPECT_EQ(a.surface_names, b.surface_names);
+  ASSERT_EQ(a.curves.size(), b.curves.size());
+  for (std::size_t c = 0; c < a.curves.size(); ++c) {
+    EXPECT_EQ(a.curves[c].name, b.curves[c].name);
+    ASSERT_EQ(a.curves[c].lines.size(), b.curves[c].lines.size());
+    for (std::size_t l = 0; l < a.curves[c].lines.size(); ++l)
+      for (int e = 0; e < 2; ++e)
+        EXPECT_EQ(a.nodes.col(a.curves[c].lines[l][static_cast<std::size_t>(e)]),
+                  b.nodes.col(b.curves[c].lines[l][static_cast<std::size_t>(e)]));
+  }
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t p = 0; p < a.points.size(); ++p) EXPECT_EQ(a.points[p].name, b.points[p].name);
+  EXPECT_EQ(w1, w2);
+  std::printf("%s: %lld quads, own reader = gmsh reader\n", file.filename().c_str(), static_cast<long long>(a.num_quads()));
+}
+
+TEST(ReadMesh, OwnMshReaderMatchesGmsh) {
+  for (const char* f : {"leaflet_chord_22.msh", "leaflet_chord_41.msh", "rectangle_quads_41.msh",
+                        "rectangle_quads_22.msh", "rectangle_triangles_22.msh"})
+    expect_same_as_gmsh(data / f);
+}
+
 std::filesystem::path write_temp(const std::string& name, const std::string& text) {
   const auto p = std::filesystem::temp_directory_path() / ("fibregen_test_" + name);
   std::ofstream(p) << text;
@@ -141,6 +179,13 @@ TEST(ReadMesh, ErrorsNameTheFileAndTheProblem) {
                                "1 10 2 1 1 1 2 3 4 5 6 7 8 9\n$EndElements\n"),
                     "Quadrilateral 9");
   expect_read_error(write_temp("garbage.msh", "this is not a mesh\n"), "garbage.msh");
+  expect_read_error(write_temp("truncated.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 4 1 4\n2 1 0 4\n1\n2\n"),
+                    "unexpected end of file");
+  expect_read_error(write_temp("badnode.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n"
+                                              "$Elements\n1\n1 3 2 1 1 1 2 3 4\n$EndElements\n"),
+                    "refers to node 2, which the mesh does not define");
+  expect_read_error(write_temp("notanumber.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 x 0\n$EndNodes\n"),
+                    "line 6: expected a number, got 'x'");
   expect_read_error(write_temp("pentagon.obj", "v 0 0 0\nv 1 0 0\nv 2 1 0\nv 1 2 0\nv 0 1 0\nf 1 2 3 4 5\n"),
                     "5-vertex polygon");
   expect_read_error(data / "rectangle.step", "needs \"mesh_size\"");

@@ -59,8 +59,9 @@ class PointLoad : public ForceModel {
 
 const Grid grid({1.0, 0.75, 0.5}, {16, 12, 8});
 
-IbParams test_params(bool convection = true, int threads = 1) {
+IbParams test_params(bool convection = true, int threads = 1, Predictor predictor = Predictor::interpolate) {
   IbParams p;
+  p.predictor = predictor;
   p.density = 1.0;
   p.viscosity = 0.05;
   p.convection = convection;
@@ -176,38 +177,42 @@ TEST(IbIntegrator, BodyForceAddsMomentum) {
   EXPECT_LT((P - b * 0.375 * s.t).norm(), 1e-14);
 }
 
-// Self-convergence in dt of the ring's positions at T (Peskin's midpoint rule + CN/AB2).
+// Self-convergence in dt of the ring's positions at T (Peskin's midpoint rule + CN/AB2),
+// with either predictor.
 TEST(IbIntegrator, CoupledProblemIsSecondOrderInTime) {
-  for (bool convection : {false, true}) {
-    auto [X0, springs] = ring(64, 1.0);
-    PairSprings model(springs);
-    const double T = 0.4;
-    auto run = [&](int steps) {
-      IbIntegrator integrator(grid, test_params(convection), {&model});
-      IbState s = make_state(grid, X0);
-      for (int n = 0; n < steps; ++n) integrator.step(s, T / steps);
-      return s.X;
-    };
-    const std::vector<int> steps{10, 20, 40, 80};
-    std::vector<Eigen::Matrix3Xd> X;
-    for (int n : steps) X.push_back(run(n));
-    const Eigen::Matrix3Xd ref = run(640);
-    fmt::print("elastic ring, convection {}: |X(T) - X_ref(T)|_max (ref: 640 steps), max displacement {:.3e} m\n",
-               convection, (ref - X0).cwiseAbs().maxCoeff());
-    fmt::print("  {:>6} {:>12} {:>7}\n", "steps", "error", "order");
-    double prev = 0.0;
-    for (std::size_t i = 0; i < steps.size(); ++i) {
-      const double e = (X[i] - ref).cwiseAbs().maxCoeff();
-      if (i == 0) {
-        fmt::print("  {:>6} {:>12.4e}\n", steps[i], e);
-      } else {
-        const double order = std::log2(prev / e);
-        fmt::print("  {:>6} {:>12.4e} {:>7.3f}\n", steps[i], e, order);
-        EXPECT_NEAR(order, 2.0, 0.2);
+  for (Predictor predictor : {Predictor::interpolate, Predictor::extrapolate})
+    for (bool convection : {false, true}) {
+      auto [X0, springs] = ring(64, 1.0);
+      PairSprings model(springs);
+      const double T = 0.4;
+      auto run = [&](int steps) {
+        IbIntegrator integrator(grid, test_params(convection, 1, predictor), {&model});
+        IbState s = make_state(grid, X0);
+        for (int n = 0; n < steps; ++n) integrator.step(s, T / steps);
+        return s.X;
+      };
+      const std::vector<int> steps{10, 20, 40, 80};
+      std::vector<Eigen::Matrix3Xd> X;
+      for (int n : steps) X.push_back(run(n));
+      const Eigen::Matrix3Xd ref = run(640);
+      fmt::print("elastic ring, {} predictor, convection {}: |X(T) - X_ref(T)|_max (ref: 640 steps), "
+                 "max displacement {:.3e} m\n",
+                 predictor == Predictor::interpolate ? "interpolating" : "extrapolating", convection,
+                 (ref - X0).cwiseAbs().maxCoeff());
+      fmt::print("  {:>6} {:>12} {:>7}\n", "steps", "error", "order");
+      double prev = 0.0;
+      for (std::size_t i = 0; i < steps.size(); ++i) {
+        const double e = (X[i] - ref).cwiseAbs().maxCoeff();
+        if (i == 0) {
+          fmt::print("  {:>6} {:>12.4e}\n", steps[i], e);
+        } else {
+          const double order = std::log2(prev / e);
+          fmt::print("  {:>6} {:>12.4e} {:>7.3f}\n", steps[i], e, order);
+          EXPECT_NEAR(order, 2.0, 0.2);
+        }
+        prev = e;
       }
-      prev = e;
     }
-  }
 }
 
 TEST(IbIntegrator, FixedPointsStayWhereTheyAre) {
@@ -231,25 +236,30 @@ TEST(IbIntegrator, FixedPointsStayWhereTheyAre) {
 }
 
 TEST(IbIntegrator, RestartFromAStateIsBitIdentical) {
-  auto [X0, springs] = ring(48, 0.05);
-  PairSprings model(springs);
-  IbIntegrator whole(grid, test_params(true), {&model});
-  IbState a = make_state(grid, X0);
-  for (int n = 0; n < 12; ++n) whole.step(a, 0.01);
+  for (Predictor predictor : {Predictor::interpolate, Predictor::extrapolate}) {
+    auto [X0, springs] = ring(48, 0.05);
+    PairSprings model(springs);
+    const IbParams params = test_params(true, 1, predictor);
+    IbIntegrator whole(grid, params, {&model});
+    IbState a = make_state(grid, X0);
+    for (int n = 0; n < 12; ++n) whole.step(a, 0.01);
 
-  IbState b = make_state(grid, X0);
-  {
-    IbIntegrator first(grid, test_params(true), {&model});
-    for (int n = 0; n < 5; ++n) first.step(b, 0.01);
+    IbState b = make_state(grid, X0);
+    {
+      IbIntegrator first(grid, params, {&model});
+      for (int n = 0; n < 5; ++n) first.step(b, 0.01);
+    }
+    IbState copy = b;  // what a checkpoint holds
+    IbIntegrator second(grid, params, {&model});
+    for (int n = 0; n < 7; ++n) second.step(copy, 0.01);
+    EXPECT_EQ(copy.step, a.step);
+    EXPECT_EQ(copy.t, a.t);
+    EXPECT_TRUE(copy.X == a.X);
+    EXPECT_TRUE(copy.u == a.u);
+    EXPECT_TRUE(copy.convection_prev == a.convection_prev);
+    EXPECT_TRUE(copy.velocity_prev == a.velocity_prev);
+    EXPECT_EQ(a.velocity_prev.cols(), predictor == Predictor::extrapolate ? 48 : 0);
   }
-  IbState copy = b;  // what a checkpoint holds
-  IbIntegrator second(grid, test_params(true), {&model});
-  for (int n = 0; n < 7; ++n) second.step(copy, 0.01);
-  EXPECT_EQ(copy.step, a.step);
-  EXPECT_EQ(copy.t, a.t);
-  EXPECT_TRUE(copy.X == a.X);
-  EXPECT_TRUE(copy.u == a.u);
-  EXPECT_TRUE(copy.convection_prev == a.convection_prev);
 }
 
 TEST(IbIntegrator, TwoThreadsAgreeWithOne) {

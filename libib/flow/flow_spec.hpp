@@ -1,0 +1,61 @@
+#pragma once
+// The flow driving of a dynamic valve-in-a-tube scene (Section 2.5.2) and its probes, as
+// plain data. Parsed from the scene's "flow" block and flow probe entries by
+// scene/flow_scene.hpp (docs/scene-format.md, "## flow").
+
+#include "flow/flow_waveform.hpp"
+#include "flow/tube_section.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ib {
+
+// How the tube wall holds the fluid.
+enum class WallTreatment {
+  penalty,   // Eulerian penalisation of the nodes outside the tube: no Lagrangian points
+  tethered,  // the paper's way: the tube is a tethered fibre network among the structures
+};
+
+struct FlowSpec {
+  TubeSection tube;
+  std::filesystem::path waveform_file;  // resolved path
+  FlowUnit unit = FlowUnit::litre_per_minute;
+  FlowWaveform waveform;                // read at parse time (errors name the file and line)
+  // Forcing zone: a slab of the tube, centred at `zone_centre` along the axis (periodic),
+  // `zone_length` long; 0 means four grid cells.
+  double zone_centre = 0.0;  // [m]
+  double zone_length = 0.0;  // [m]
+  WallTreatment wall = WallTreatment::penalty;
+  // kappa dt / rho of the penalty/feedback force f = kappa (u_target - u): the fraction of
+  // the velocity error removed per step. Explicit in u^n, stable for values in (0, 2); 1
+  // removes the whole error in one step (a split step with exact damping).
+  double penalty = 1.0;
+};
+
+enum class FlowProbeType {
+  pressure_drop,  // mean pressure over the upstream minus the downstream tube section
+  flow_rate,      // integral of u_axial over the tube section r < R
+  orifice_area,   // open area of the tube section not covered by the projected valve quads
+  displacement,   // X - X0 of one fibre point
+};
+
+struct FlowProbeSpec {
+  std::string name;
+  FlowProbeType type = FlowProbeType::flow_rate;
+  double upstream = 0.0, downstream = 0.0;  // pressure_drop: axial positions [m]
+  double at = 0.0;                          // flow_rate: axial position [m]
+  std::vector<std::string> regions;         // orifice_area: the valve's regions
+  int resolution = 400;                     // orifice_area: raster cells across the diameter
+  std::int64_t structure = 0, point = 0;    // displacement: structure index, point in it
+};
+
+// The CSV columns of the probes, in order: pressure_drop: name [Pa], name_mmHg;
+// flow_rate: name [m^3/s]; orifice_area: name [m^2]; displacement: name_dx, _dy, _dz [m].
+std::vector<std::string> flow_probe_columns(const std::vector<FlowProbeSpec>& probes);
+
+}  // namespace ib
