@@ -16,3 +16,12 @@ target_link_libraries(bench_ibpost PRIVATE fg::post benchmark::benchmark ib_warn
 # fibregen (issue 3): import, checks, build, hash and CBOR write of a 1e6-quad .msh.
 add_executable(bench_fibregen bench_fibregen.cpp)
 target_link_libraries(bench_fibregen PRIVATE fg::fibregen benchmark::benchmark fmt::fmt ib_warnings)
+
+# ib::forces, ib::statics (issues 4 and 7): force models per segment/element/point and the
+# static membrane solve; the membranes come from the tests' quad-net helpers.
+add_executable(bench_forces bench_forces.cpp
+  ${PROJECT_SOURCE_DIR}/tests/libib/forces/quad_net.cpp
+  ${PROJECT_SOURCE_DIR}/tests/libib/statics/membrane_cases.cpp)
+target_include_directories(bench_forces PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/libib/forces ${PROJECT_SOURCE_DIR}/tests/libib/statics)
+target_link_libraries(bench_forces PRIVATE ib::statics benchmark::benchmark ib_warnings)

@@ -85,7 +85,7 @@ void BM_write_surface_vtp(benchmark::State& state) {
   Case& c = the_case();
   const auto f = fg::compute_element_fields(c.model, c.X);
   const auto comp = state.range(0) ? fg::VtkCompression::lz4 : fg::VtkCompression::none;
-  fg::VtpSeriesWriter w(c.net, comp);
+  fg::VtpSeriesWriter w(c.model, comp);
   w.write_surface(c.dir / "surface.vtp", f);
   for (auto _ : state) w.write_surface(c.dir / "surface.vtp", f);
   state.counters["MB"] = static_cast<double>(fs::file_size(c.dir / "surface.vtp")) / 1e6;
@@ -95,7 +95,7 @@ void BM_write_fibres_vtp(benchmark::State& state) {
   Case& c = the_case();
   const auto s = fg::compute_segment_fields(c.model, c.X);
   const auto comp = state.range(0) ? fg::VtkCompression::lz4 : fg::VtkCompression::none;
-  fg::VtpSeriesWriter w(c.net, comp);
+  fg::VtpSeriesWriter w(c.model, comp);
   w.write_fibres(c.dir / "fibres.vtp", c.X, s);
   for (auto _ : state) w.write_fibres(c.dir / "fibres.vtp", c.X, s);
   state.counters["MB"] = static_cast<double>(fs::file_size(c.dir / "fibres.vtp")) / 1e6;
@@ -115,7 +115,7 @@ void BM_frame_processed_and_written(benchmark::State& state) {
   const auto comp = state.range(0) ? fg::VtkCompression::lz4 : fg::VtkCompression::none;
   fg::ElementFields f;
   fg::SegmentFields s;
-  fg::VtpSeriesWriter w(c.net, comp);
+  fg::VtpSeriesWriter w(c.model, comp);
   auto frame = [&] {
     fg::compute_element_fields(c.model, c.X, f);
     fg::compute_segment_fields(c.model, c.X, s);
@@ -136,7 +136,7 @@ void BM_frame_first_written(benchmark::State& state) {
   for (auto _ : state) {
     fg::ElementFields f;
     fg::SegmentFields s;
-    fg::VtpSeriesWriter w(c.net, comp);
+    fg::VtpSeriesWriter w(c.model, comp);
     fg::compute_element_fields(c.model, c.X, f);
     fg::compute_segment_fields(c.model, c.X, s);
     benchmark::DoNotOptimize(fg::summarise_frame(c.model, f, s, c.X, 0, 0));

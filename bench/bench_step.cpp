@@ -1,5 +1,5 @@
-// Whole IB steps (IbIntegrator::step: 2 weight sets, 2 interpolations, forces, 1 spread,
-// 6 FFTs, convection) on a synthetic fibre net (bench/synthetic_fibre_net.hpp, springs of
+// Whole IB steps (IbIntegrator::step: 2 weight sets, 2 interpolations -- 1 and 1 with the
+// extrapolating predictor --, forces, 1 spread, 6 FFTs, convection) on a synthetic fibre net (bench/synthetic_fibre_net.hpp, springs of
 // ib::forces), with the time split into phases, and the step against the sum of its floors:
 // the same FFTs, spread, interpolations, weights and forces each timed alone in the same run
 // (medians of 15 repetitions). Counters are milliseconds per step.
@@ -70,7 +70,7 @@ Timing median_ms(int reps, F&& f) {
 }
 
 // range(0): case (0: 64x32x32 + 5e3 points, 1: 64x32x32 + 5e4, 2: 128^3 + 5e5),
-// range(1): threads, range(2): convection
+// range(1): threads, range(2): convection, range(3): predictor (0 interpolate, 1 extrapolate)
 void BM_step(benchmark::State& state) {
   const Case c = bench_case(state.range(0));
   const Grid& grid = c.grid;
@@ -81,6 +81,8 @@ void BM_step(benchmark::State& state) {
   IbParams params;
   params.convection = state.range(2) != 0;
   params.threads = threads;
+  params.predictor = Predictor(state.range(3));
+  const int interpolations = params.predictor == Predictor::interpolate ? 2 : 1;
   IbIntegrator integrator(grid, params, {&springs}, wisdom);
   IbState s = make_state(grid, net.X);
   const double dt = 1e-6;
@@ -121,9 +123,11 @@ void BM_step(benchmark::State& state) {
     F.setZero();
     springs.add_forces(s.X, 0.0, F);
   });
-  // The step does 2 weight sets, 2 interpolations, 1 spread, 3+3 FFTs, the forces once.
+  // The step does 2 (extrapolating predictor: 1) weight sets and interpolations, 1 spread,
+  // 3+3 FFTs, the forces once.
   auto sum = [&](double Timing::*m) {
-    return fft_floor.*m + 2 * weights_floor.*m + 2 * interp_floor.*m + spread_floor.*m + forces_floor.*m;
+    return fft_floor.*m + interpolations * (weights_floor.*m + interp_floor.*m) + spread_floor.*m +
+           forces_floor.*m;
   };
   state.counters["floor_fft"] = fft_floor.wall;
   state.counters["floor_spread"] = spread_floor.wall;
@@ -141,10 +145,10 @@ void BM_step(benchmark::State& state) {
   state.counters["cpu_floor_forces"] = forces_floor.cpu;
 }
 BENCHMARK(BM_step)
-    ->ArgNames({"case", "threads", "convection"})
-    ->Args({0, 1, 1})->Args({0, 2, 1})
-    ->Args({1, 1, 1})->Args({1, 2, 1})->Args({1, 1, 0})
-    ->Args({2, 1, 1})->Args({2, 2, 1})
+    ->ArgNames({"case", "threads", "convection", "extrapolate"})
+    ->Args({0, 1, 1, 0})->Args({0, 2, 1, 0})
+    ->Args({1, 1, 1, 0})->Args({1, 2, 1, 0})->Args({1, 1, 0, 0})->Args({1, 1, 1, 1})->Args({1, 2, 1, 1})
+    ->Args({2, 1, 1, 0})->Args({2, 2, 1, 0})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

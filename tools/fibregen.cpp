@@ -73,6 +73,11 @@ void run(const Options& o) {
   const fg::FibregenConfig config = fg::read_fibregen_config(o.config);
   std::vector<std::string> warnings;
   const fg::MeshImportOptions import{fg::metres_per_unit(config.unit), config.mesh_size};
+  // Warnings explain later errors too (a merge before a degenerate element): print them either way.
+  struct PrintWarnings {
+    std::vector<std::string>& w;
+    ~PrintWarnings() { log_all(w); }
+  } print_warnings{warnings};
   fg::QuadMesh mesh = fg::read_mesh(o.mesh, import, warnings);
   spdlog::info("{}: {} nodes, {} quads, {} surfaces, {} curves, {} point groups (read in {:.2f} s)", o.mesh.string(),
                mesh.num_nodes(), mesh.num_quads(), mesh.surface_names.size(), mesh.curves.size(), mesh.points.size(),
@@ -87,6 +92,7 @@ void run(const Options& o) {
   spdlog::info("mesh checks {:.2f} s, network built in {:.2f} s, mesh hashed in {:.2f} s, validated in {:.2f} s",
                check_s, build_s, hash_s, timer.lap());
   log_all(warnings);
+  warnings.clear();
 
   if (o.grid_spacing > 0) {
     const std::vector<fg::RegionGap> gaps = fg::region_gaps(network);

@@ -71,6 +71,10 @@ int main(int argc, char** argv) {
   app.add_option("RESULTS_DIR", results, "ibsolve results folder (frames in RESULTS_DIR/frames)");
   app.add_option("--positions", positions,
                  "a network file whose points are the deformed positions (instead of RESULTS_DIR)");
+  int structure = -1;
+  auto* structure_opt = app.add_option("--structure", structure,
+                 "which structure of RESULTS_DIR/run.json is NETWORK (default: the one with that file)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--frames", frames, "frames to process: all, last, or times in s (nearest frame), e.g. 0.1,0.2")
       ->capture_default_str();
   app.add_option("--output,-o", output, "output folder (default RESULTS_DIR/post, or <FILE>_post beside --positions)");
@@ -123,6 +127,7 @@ int main(int argc, char** argv) {
     o.output = *o.results / "post";
   else
     o.output = o.positions->parent_path() / (o.positions->stem().string() + "_post");
+  if (structure_opt->count() > 0) o.structure = structure;
   if (!export_network.empty()) o.export_network = fs::path(export_network);
   if (!snapshot.empty()) o.snapshot = fs::path(snapshot);
   o.vtk = !no_vtk;

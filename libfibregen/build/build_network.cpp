@@ -115,8 +115,7 @@ void add_surface_network(NetworkBuilder& b) {
 }
 
 Network build_network(const QuadMesh& mesh, const FibregenConfig& config, std::vector<std::string>& warnings) {
-  NetworkBuilder b{mesh, config, warnings, {}, {}, EdgeMap(static_cast<std::size_t>(2 * mesh.num_quads() + 16)),
-                   0, {}, {}, {}};
+  NetworkBuilder b(mesh, config, warnings);
   add_surface_network(b);
   b.node_point.assign(static_cast<std::size_t>(mesh.num_nodes()), -1);
   add_chord_network(b);

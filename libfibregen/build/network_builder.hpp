@@ -14,6 +14,9 @@
 namespace fg {
 
 struct NetworkBuilder {
+  NetworkBuilder(const QuadMesh& m, const FibregenConfig& c, std::vector<std::string>& w)
+      : mesh(m), config(c), warnings(w), edge_point(static_cast<std::size_t>(2 * m.num_quads() + 16)) {}
+
   const QuadMesh& mesh;
   const FibregenConfig& config;
   std::vector<std::string>& warnings;

@@ -1,8 +1,8 @@
 #pragma once
 // An open-addressing hash map from undirected mesh edges {a, b} to an index: the edge
 // numbering that shares midpoints between neighbouring quads (Eq. 6) and finds the
-// neighbours of a quad. std::unordered_map costs ~3x the time and memory at 4e6 edges
-// (one node allocation per entry), which matters for the 1e6-quad benchmark.
+// neighbours of a quad. Flat slots instead of std::unordered_map's one heap node per entry
+// (4e6 allocations for a 1e6-quad mesh), which matters for the 1e6-quad benchmark.
 
 #include "mesh/quad_mesh.hpp"
 
@@ -56,8 +56,9 @@ class EdgeMap {
   }
   // Locality-preserving: edge {a, b} (a < b) goes near slot 4a, so the edges of neighbouring
   // quads, whose nodes have nearby numbers in mesh files, land in nearby slots and lookups
-  // hit the cache; two hashed bits of b spread a node's edges over its four slots. 2-3x
-  // faster than a scattering hash at 4e6 edges (bench_fibregen).
+  // hit the cache; two hashed bits of b spread a node's edges over its four slots. Against a
+  // scattering (Fibonacci) hash at 4e6 edges: mesh checks 760 -> 637 ms, network build
+  // 1730 -> 1636 ms of CPU (bench_fibregen, 4 KiB pages; most of the rest is page faults).
   std::size_t slot_of(std::uint64_t key) const {
     const std::uint64_t a = key >> 32, b = key & 0xffffffffull;
     return static_cast<std::size_t>(4 * a + ((b * 0x9E3779B97F4A7C15ull) >> 62)) & (slots_.size() - 1);

@@ -12,25 +12,48 @@
 #include <fmt/format.h>
 #include <gmsh.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
+#include <iostream>
 #include <set>
 #include <unordered_map>
 
 namespace fg {
 namespace {
 
-// One gmsh session per import: nothing of gmsh's global state outlives the call.
+// One gmsh session per import: nothing of gmsh's global state outlives the call. OpenCASCADE's
+// IGES/STEP readers print to stdout whatever gmsh's verbosity, so stdout points to /dev/null
+// for the session (fibregen logs to stderr).
 class GmshSession {
  public:
   GmshSession() {
+    std::fflush(stdout);
+    saved_stdout_ = ::dup(STDOUT_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_stdout_ >= 0 && null >= 0) ::dup2(null, STDOUT_FILENO);
+    if (null >= 0) ::close(null);
     gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.Verbosity", 0);
   }
-  ~GmshSession() { gmsh::finalize(); }
+  ~GmshSession() {
+    gmsh::finalize();
+    std::cout.flush();
+    std::fflush(stdout);
+    if (saved_stdout_ >= 0) {
+      ::dup2(saved_stdout_, STDOUT_FILENO);
+      ::close(saved_stdout_);
+    }
+  }
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
+
+ private:
+  int saved_stdout_ = -1;
 };
 
 // gmsh node tags -> dense indices into QuadMesh::nodes.

@@ -199,9 +199,9 @@ void read_nodes_41(MshData& d, Cursor& c, double scale) {
   std::vector<long> tags;
   MeshIndex next = 0;
   for (long b = 0; b < blocks; ++b) {
-    c.number<int>();
+    const int entity_dim = c.number<int>();
     c.number<long>();
-    const int parametric = c.number<int>();
+    const int parametric = c.number<int>() != 0 ? entity_dim : 0;  // u (curves), u v (surfaces)
     const long n = c.number<long>();
     tags.resize(static_cast<std::size_t>(n));
     for (auto& t : tags) t = c.number<long>();

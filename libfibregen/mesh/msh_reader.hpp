@@ -1,11 +1,11 @@
 #pragma once
 // A hand-written reader for ASCII gmsh .msh files, formats 2.2 and 4.1 (the ones gmsh writes
-// by default). Why not gmsh's own reader: on a 1e6-quad file (53 MB) gmsh::open takes 1.7 s
-// of CPU and builds its whole model (~250 MB) before the API copies the arrays out; this
-// reader parses straight into the QuadMesh with std::from_chars (docs/benchmarks.md,
-// "## fibregen (issue 3)"). It gives the same QuadMesh as the gmsh path (same group order:
-// physical tag; entity tag; file order), which tests/libfibregen/mesh checks. Binary files and
-// other versions return std::nullopt so that read_mesh falls back to gmsh.
+// by default). Why not gmsh's own reader: on a 1e6-quad file (53 MB) gmsh::open builds its
+// whole model before the API copies the arrays out, 1.7 s of CPU against 0.7 s here (0.12 s
+// with huge pages; docs/benchmarks.md, "## fibregen (issue 3)"). It gives the same QuadMesh
+// as the gmsh path (same group order: physical tag, entity tag, file order), which
+// tests/libfibregen/mesh checks. Binary files and other versions return std::nullopt so that
+// read_mesh falls back to gmsh.
 
 #include "mesh/read_mesh.hpp"
 

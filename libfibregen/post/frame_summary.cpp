@@ -50,7 +50,7 @@ FrameSummary summarise_frame(const PostModel& model, const ElementFields& elemen
   }
 
   for (Index p = 0; p < X.cols(); ++p)
-    update(s.point_displacement, (X.col(p) - net.points.col(p)).norm(), p, X.col(p));
+    update(s.point_displacement, (X.col(p) - model.origin.col(p)).norm(), p, X.col(p));
   return s;
 }
 

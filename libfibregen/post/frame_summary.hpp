@@ -34,7 +34,7 @@ struct FrameSummary {
   std::int64_t step = 0;
   std::vector<RegionMaxima> regions;
   std::vector<ChordMaxima> chords;
-  Maximum point_displacement;  // |X - X_network| over all points, position = current
+  Maximum point_displacement;  // |X - model.origin| over all points, position = current
   Maximum node_displacement;   // over rebuilt element nodes, index = element
 };
 

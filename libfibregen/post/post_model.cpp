@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
+#include <stdexcept>
+
 namespace fg {
 namespace {
 
@@ -97,6 +99,7 @@ PostModel build_post_model(const Network& net, const std::string& where) {
           where, k, e1.norm(), e2.norm()));
     m.reference_nodes[k] = reconstruct_quad(m.reference[k], e.recon);
   }
+  m.origin = net.points;
 
   m.segment_chord.assign(net.segments.size(), -1);
   for (std::size_t c = 0; c < net.chords.size(); ++c)
@@ -107,6 +110,15 @@ PostModel build_post_model(const Network& net, const std::string& where) {
       m.segment_chord[s] = static_cast<Index>(c);
     }
   return m;
+}
+
+void set_displacement_origin(PostModel& m, const Eigen::Matrix3Xd& X0) {
+  const Network& net = *m.network;
+  if (X0.cols() != net.num_points())
+    throw std::logic_error("set_displacement_origin: positions of another network");
+  m.origin = X0;
+  for (std::size_t k = 0; k < net.elements.size(); ++k)
+    m.reference_nodes[k] = reconstruct_quad(element_points(net.elements[k], X0), net.elements[k].recon);
 }
 
 }  // namespace fg

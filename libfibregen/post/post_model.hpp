@@ -15,8 +15,12 @@ namespace fg {
 struct PostModel {
   const Network* network = nullptr;  // not owned; must outlive the model
   // Per element k (in network order):
-  std::vector<ElementPoints> reference;  // fibre points at the network's positions
-  std::vector<QuadNodes> reference_nodes;  // Eqs. 7-8 applied to `reference`
+  std::vector<ElementPoints> reference;  // fibre points at the network's positions (strains)
+  // Displacements are measured from `origin` (3 x #points): the network's points, or the
+  // first frame of a run, where ibsolve has placed the network (X' = R X + t, a rigid motion
+  // that leaves the strains alone but not the displacements).
+  Eigen::Matrix3Xd origin;
+  std::vector<QuadNodes> reference_nodes;  // Eqs. 7-8 applied to the origin's fibre points
   // Springs a1-c, c-a3 (fibre 1), b1-c, c-b3 (fibre 2): indices into network->segments.
   std::vector<std::array<Index, 4>> springs;
   std::vector<double> thickness;  // h of the element's material [m]
@@ -31,5 +35,8 @@ ElementPoints element_points(const Element& e, const Eigen::Matrix3Xd& X);
 // fibre springs are missing from the segment list, its reference shape is degenerate
 // (parallel fibres) or its region/material is out of range.
 PostModel build_post_model(const Network& network, const std::string& where);
+
+// Measures displacements from X0 (3 x #points) instead of the network's points.
+void set_displacement_origin(PostModel& model, const Eigen::Matrix3Xd& X0);
 
 }  // namespace fg

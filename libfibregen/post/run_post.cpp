@@ -12,17 +12,75 @@
 #include "post/summary_json.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <fstream>
 #include <limits>
 
 namespace fs = std::filesystem;
 
 namespace fg {
 namespace {
+
+// Where the network's points sit in the frames: columns first .. first + count - 1 of
+// frames that hold `total` points (several structures are concatenated, run.json).
+struct PointRange {
+  Index first = 0, count = 0, total = 0;
+};
+
+PointRange point_range(const PostOptions& o, const Network& net) {
+  PointRange r{0, net.num_points(), net.num_points()};
+  if (!o.results || !fs::is_regular_file(*o.results / "run.json")) {
+    if (o.structure && *o.structure != 0)
+      throw InputError(fmt::format("--structure {}: {} has no run.json listing structures",
+                                   *o.structure, o.results ? o.results->string() : std::string("--positions")));
+    return r;
+  }
+  const fs::path file = *o.results / "run.json";
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(std::ifstream(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+  }
+  if (!j.contains("structures") || !j["structures"].is_array() || !j.contains("points"))
+    throw InputError(fmt::format("{}: \"structures\" (array) and \"points\" expected", file.string()));
+  const auto& list = j["structures"];
+  int chosen = -1;
+  if (o.structure) {
+    chosen = *o.structure;
+    if (chosen < 0 || chosen >= static_cast<int>(list.size()))
+      throw InputError(fmt::format("--structure {}: {} lists {} structures", chosen, file.string(), list.size()));
+  } else {
+    std::error_code ec;
+    for (int pass = 0; pass < 2 && chosen < 0; ++pass)  // the same file, then the same name
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const fs::path p = list[i].value("network", std::string());
+        const bool same = pass == 0 ? fs::equivalent(p, o.network, ec) : p.filename() == o.network.filename();
+        if (same && chosen < 0) chosen = static_cast<int>(i);
+      }
+    if (chosen < 0 && list.size() == 1) chosen = 0;
+    if (chosen < 0)
+      throw InputError(fmt::format("{}: none of its {} structures is {}; choose one with --structure",
+                                   file.string(), list.size(), o.network.string()));
+  }
+  try {
+    r.first = list[chosen].at("first_point").get<Index>();
+    r.count = list[chosen].at("points").get<Index>();
+    r.total = j.at("points").get<Index>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: structures[{}]: {}", file.string(), chosen, e.what()));
+  }
+  if (r.count != net.num_points() || r.first < 0 || r.first + r.count > r.total)
+    throw InputError(fmt::format("{}: structures[{}] has {} points from {} (of {}), but the network {} has {}",
+                                 file.string(), chosen, r.count, r.first, r.total, o.network.string(),
+                                 net.num_points()));
+  return r;
+}
 
 // One frame to process: a frame file of the results, or the positions file.
 struct FrameSource {
@@ -31,15 +89,22 @@ struct FrameSource {
   std::int64_t step = 0;
 };
 
-std::vector<FrameSource> select_frames(const PostOptions& o, const Network& net) {
-  if (o.positions) return {{*o.positions, 0.0, 0}};
+std::vector<FrameInfo> all_frames(const PostOptions& o, const Network& net, const PointRange& range) {
   const auto frames = list_frames(*o.results);
   if (frames.empty())
     throw InputError(fmt::format("{}: no frame files (frames/frame_<step>.bin)", o.results->string()));
   for (const FrameInfo& f : frames)
-    if (f.num_points != static_cast<std::uint64_t>(net.num_points()))
-      throw InputError(fmt::format("{}: {} points, but the network {} has {}", f.path.string(),
-                                   f.num_points, o.network.string(), net.num_points()));
+    if (f.num_points != static_cast<std::uint64_t>(range.total))
+      throw InputError(range.total == net.num_points()
+                           ? fmt::format("{}: {} points, but the network {} has {}", f.path.string(),
+                                         f.num_points, o.network.string(), net.num_points())
+                           : fmt::format("{}: {} points, but run.json says the frames hold {}",
+                                         f.path.string(), f.num_points, range.total));
+  return frames;
+}
+
+std::vector<FrameSource> select_frames(const PostOptions& o, const std::vector<FrameInfo>& frames) {
+  if (o.positions) return {{*o.positions, 0.0, 0}};
   std::vector<FrameInfo> chosen;
   switch (o.frames) {
     case FrameSelection::all: chosen = frames; break;
@@ -70,12 +135,15 @@ std::vector<FrameSource> select_frames(const PostOptions& o, const Network& net)
   return out;
 }
 
-Eigen::Matrix3Xd load_positions(const PostOptions& o, const FrameSource& src, const Network& net) {
+Eigen::Matrix3Xd load_positions(const PostOptions& o, const FrameSource& src, const Network& net,
+                                const PointRange& range) {
   Eigen::Matrix3Xd X;
   if (o.positions) {
     X = read_network(src.file).points;
   } else {
     X = read_frame(src.file).points;
+    if (X.cols() == range.total && range.count != range.total)
+      X = Eigen::Matrix3Xd(X.middleCols(range.first, range.count));
   }
   if (X.cols() != net.num_points())
     throw InputError(fmt::format("{}: {} points, but the network {} has {}", src.file.string(),
@@ -215,8 +283,13 @@ PostReport run_post(const PostOptions& o) {
 
   // ---- inputs, all validated before anything is written ----
   const Network net = read_network(o.network);
-  const PostModel model = build_post_model(net, o.network.string());
-  const std::vector<FrameSource> frames = select_frames(o, net);
+  PostModel model = build_post_model(net, o.network.string());
+  const PointRange range = point_range(o, net);
+  const std::vector<FrameInfo> run_frames = o.results ? all_frames(o, net, range) : std::vector<FrameInfo>{};
+  const std::vector<FrameSource> frames = select_frames(o, run_frames);
+  // Displacements from the run's first frame: the network as ibsolve placed it.
+  if (o.results)
+    set_displacement_origin(model, load_positions(o, {run_frames.front().path, 0, 0}, net, range));
 
   std::optional<fs::path> probe_file;
   std::optional<ProbeSeries> probes;
@@ -240,9 +313,9 @@ PostReport run_post(const PostOptions& o) {
   ElementFields last;  // reused from frame to frame; holds the last frame at the end
   SegmentFields segments;
   Eigen::Matrix3Xd last_X;
-  VtpSeriesWriter vtp(net, o.compression);
+  VtpSeriesWriter vtp(model, o.compression);
   for (const FrameSource& src : frames) {
-    last_X = load_positions(o, src, net);
+    last_X = load_positions(o, src, net, range);
     compute_element_fields(model, last_X, last);
     compute_segment_fields(model, last_X, segments);
     summaries.push_back(summarise_frame(model, last, segments, last_X, src.time, src.step));

@@ -28,6 +28,10 @@ struct PostOptions {
   std::optional<std::filesystem::path> positions;
   std::filesystem::path output;  // destination folder
 
+  // Which of the run's structures (RESULTS/run.json "structures") is NETWORK; default: the
+  // one whose network file is NETWORK (same file, else same file name).
+  std::optional<int> structure;
+
   FrameSelection frames = FrameSelection::last;
   std::vector<double> times;  // FrameSelection::times: the frame nearest each time [s]
 

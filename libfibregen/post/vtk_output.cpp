@@ -126,13 +126,14 @@ void write_polydata(const std::filesystem::path& file, vtkPolyData* data, VtkCom
 }  // namespace
 
 struct VtpSeriesWriter::Impl {
+  const PostModel& model;
   const Network& net;
   VtkCompression compression;
   vtkSmartPointer<vtkPolyData> surface, fibres;  // built at their first write
 };
 
-VtpSeriesWriter::VtpSeriesWriter(const Network& network, VtkCompression compression)
-    : impl_(new Impl{network, compression, nullptr, nullptr}) {}
+VtpSeriesWriter::VtpSeriesWriter(const PostModel& model, VtkCompression compression)
+    : impl_(new Impl{model, *model.network, compression, nullptr, nullptr}) {}
 
 VtpSeriesWriter::~VtpSeriesWriter() = default;
 
@@ -196,19 +197,19 @@ void VtpSeriesWriter::write_fibres(const std::filesystem::path& file, const Eige
   cd->SetActiveScalars("stretch");
   float* u = float_array(poly->GetPointData(), "displacement", X.cols(), 3)->GetPointer(0);
   for (Eigen::Index p = 0; p < X.cols(); ++p)
-    for (int d = 0; d < 3; ++d) u[3 * p + d] = static_cast<float>(X(d, p) - net.points(d, p));
+    for (int d = 0; d < 3; ++d) u[3 * p + d] = static_cast<float>(X(d, p) - impl_->model.origin(d, p));
   write_polydata(file, poly, impl_->compression);
 }
 
-void write_surface_vtp(const std::filesystem::path& file, const Network& net,
+void write_surface_vtp(const std::filesystem::path& file, const PostModel& model,
                        const ElementFields& f, VtkCompression compression) {
-  VtpSeriesWriter(net, compression).write_surface(file, f);
+  VtpSeriesWriter(model, compression).write_surface(file, f);
 }
 
-void write_fibres_vtp(const std::filesystem::path& file, const Network& net,
+void write_fibres_vtp(const std::filesystem::path& file, const PostModel& model,
                       const Eigen::Matrix3Xd& X, const SegmentFields& f,
                       VtkCompression compression) {
-  VtpSeriesWriter(net, compression).write_fibres(file, X, f);
+  VtpSeriesWriter(model, compression).write_fibres(file, X, f);
 }
 
 FluidSlice read_fluid_slice(const std::filesystem::path& vti, int normal_axis, double at) {

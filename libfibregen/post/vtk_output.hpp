@@ -21,13 +21,13 @@ enum class VtkCompression { none, lz4 };
 // and share no nodes): every surface_fields() quantity, normal, principal_direction,
 // green_strain (6 components xx yy zz xy yz xz), region and element id as cell data;
 // displacement as point data. Written atomically.
-void write_surface_vtp(const std::filesystem::path& file, const Network& network,
+void write_surface_vtp(const std::filesystem::path& file, const PostModel& model,
                        const ElementFields& fields, VtkCompression compression);
 
 // Every segment of the network as a line between the current points X: stretch, force,
 // stress (chords; 0 for leaflet segments) and chord index (-1 for a leaflet segment) as cell
-// data; displacement X - X_network as point data. Written atomically.
-void write_fibres_vtp(const std::filesystem::path& file, const Network& network,
+// data; displacement X - model.origin as point data. Written atomically.
+void write_fibres_vtp(const std::filesystem::path& file, const PostModel& model,
                       const Eigen::Matrix3Xd& X, const SegmentFields& fields,
                       VtkCompression compression);
 
@@ -36,7 +36,7 @@ void write_fibres_vtp(const std::filesystem::path& file, const Network& network,
 // fresh arrays per frame costs as much in page faults as the writing itself.
 class VtpSeriesWriter {
  public:
-  VtpSeriesWriter(const Network& network, VtkCompression compression);
+  VtpSeriesWriter(const PostModel& model, VtkCompression compression);
   ~VtpSeriesWriter();
   VtpSeriesWriter(const VtpSeriesWriter&) = delete;
   VtpSeriesWriter& operator=(const VtpSeriesWriter&) = delete;

@@ -6,7 +6,7 @@
 namespace ib {
 
 FlowForcing::FlowForcing(const Grid& grid, const FlowSpec& spec, double density, double dt)
-    : grid_(grid), spec_(spec), nodes_(plane_nodes(grid, spec.tube)), kappa_(spec.penalty * density / dt) {
+    : grid_(grid), spec_(spec), nodes_(plane_nodes(grid, spec.tube)), kappa_(spec.penalty * density / dt), dt_(dt) {
   const int ax = spec.tube.axis;
   const double h = grid.h(ax), L = grid.L[std::size_t(ax)];
   const double length = spec.zone_length > 0.0 ? spec.zone_length : 4.0 * h;
@@ -38,8 +38,9 @@ void FlowForcing::add(double t, const VectorField& u, VectorField& f) const {
     for (int p : zone_planes_)
       for (Index o : nodes_.outside) damp(p * nodes_.axial_stride + o);
   }
-  // Zone: towards the discrete-flux-normalised Poiseuille profile.
-  const double um = u_max(t);
+  // Zone: towards the discrete-flux-normalised Poiseuille profile. The integrator calls this
+  // at t^{n+1/2} with u^n, and the force sets u^{n+1}: aim at the target of t^{n+1}.
+  const double um = u_max(t + 0.5 * dt_);
   for (int p : zone_planes_)
     for (std::size_t n = 0; n < nodes_.inside.size(); ++n) {
       const Index c = p * nodes_.axial_stride + nodes_.inside[n];

@@ -42,6 +42,7 @@ class FlowForcing {
   PlaneNodes nodes_;
   std::vector<int> zone_planes_;  // plane indices of the forcing zone
   double kappa_ = 0.0;            // [kg/(m^3 s)]
+  double dt_ = 0.0;               // [s]
   double shape_flux_ = 0.0;       // sum_{r<R} (1 - r^2/R^2) h_a h_b [m^2]
 };
 

@@ -68,7 +68,8 @@ FlowWaveform read_flow_waveform(const std::filesystem::path& file, FlowUnit unit
     const bool ok = comma != std::string_view::npos && s.find(',', comma + 1) == std::string_view::npos &&
                     parse_number(s.substr(0, comma), t) && parse_number(s.substr(comma + 1), q);
     if (!ok) {
-      if (w.time.empty() && no == 1) continue;  // a header line such as "time_s,flow_l_per_min"
+      double first = 0.0;  // a header line such as "time_s,flow_l_per_min": text, not a number
+      if (no == 1 && !parse_number(s.substr(0, comma), first)) continue;
       throw fg::InputError(fmt::format("{}: line {}: expected \"time,flow\" (two numbers), got \"{}\"",
                                        file.string(), no, s));
     }

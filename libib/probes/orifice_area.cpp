@@ -29,7 +29,7 @@ void cover_triangle(const Raster& R, Eigen::Vector2d p, Eigen::Vector2d q, Eigen
   if (cross(q - p, r - p) < 0.0) std::swap(q, r);
   const double area2 = cross(q - p, r - p);
   if (!(area2 > 0.0)) return;  // degenerate (edge-on) projection covers nothing
-  const auto lo = p.cwiseMin(q).cwiseMin(r), hi = p.cwiseMax(q).cwiseMax(r);
+  const Eigen::Vector2d lo = p.cwiseMin(q).cwiseMin(r), hi = p.cwiseMax(q).cwiseMax(r);
   const auto cell = [&](double x, double o) { return (x - o) / R.d - 0.5; };
   const int i0 = std::max(0, int(std::ceil(cell(lo[0], R.origin[0])))), i1 = std::min(R.n - 1, int(std::floor(cell(hi[0], R.origin[0]))));
   const int j0 = std::max(0, int(std::ceil(cell(lo[1], R.origin[1])))), j1 = std::min(R.n - 1, int(std::floor(cell(hi[1], R.origin[1]))));

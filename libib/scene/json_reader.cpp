@@ -86,6 +86,11 @@ std::int64_t JsonReader::integer(const std::string& key, std::int64_t fallback, 
   return x;
 }
 
+std::int64_t JsonReader::integer(const std::string& key, std::int64_t lo, std::int64_t hi) {
+  if (!has(key)) fail(key, fmt::format("required integer in [{}, {}] is missing", lo, hi));
+  return integer(key, lo, lo, hi);
+}
+
 bool JsonReader::boolean(const std::string& key, bool fallback) {
   const auto* v = find(key);
   if (!v) return fallback;

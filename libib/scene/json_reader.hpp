@@ -28,6 +28,7 @@ class JsonReader {
   double number(const std::string& key, double lo, double hi);  // required
   std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t lo,
                        std::int64_t hi);
+  std::int64_t integer(const std::string& key, std::int64_t lo, std::int64_t hi);  // required
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback);
   std::string string(const std::string& key);  // required

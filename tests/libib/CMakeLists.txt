@@ -46,3 +46,9 @@ ib_add_test(NAME test_taylor_green SOURCES fluid/test_taylor_green.cpp LIBS ib::
 ib_add_test(NAME test_ib_integrator SOURCES integrators/test_ib_integrator.cpp LIBS ib::core fmt::fmt)
 ib_add_test(NAME test_static_contact SOURCES statics/test_static_contact.cpp
             LIBS ib::statics ib_test_membrane_cases)
+
+# ---- flow driving and probes (ib::flow; issue 7) ----
+ib_add_test(NAME test_flow_forcing SOURCES flow/test_flow_forcing.cpp LIBS ib::flow)
+ib_add_test(NAME test_flow_waveform SOURCES flow/test_flow_waveform.cpp LIBS ib::flow)
+ib_add_test(NAME test_valve_probes SOURCES flow/test_valve_probes.cpp LIBS ib::flow)
+# end flow

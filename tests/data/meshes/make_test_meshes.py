@@ -115,6 +115,7 @@ with open("rectangle.geo", "w") as f:
 quads = ["-setnumber", "Mesh.Algorithm", "6", "-setnumber", "Mesh.RecombineAll", "1",
          "-setnumber", "Mesh.RecombinationAlgorithm", "3"]
 for out, fmt, extra in [("rectangle_quads_41.msh", "msh41", quads), ("rectangle_quads_22.msh", "msh22", quads),
-                        ("rectangle_triangles_22.msh", "msh22", [])]:
+                        ("rectangle_triangles_22.msh", "msh22", []),
+                        ("rectangle_parametric_41.msh", "msh41", ["-setnumber", "Mesh.SaveParametric", "1"])]:
     subprocess.run(["gmsh", "rectangle.geo", "-2", "-clmax", "0.5", "-format", fmt, "-o", out] + extra, check=True,
                    capture_output=True)

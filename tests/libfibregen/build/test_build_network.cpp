@@ -282,6 +282,19 @@ TEST(BuildNetwork, ConfigErrorsNameTheGroup) {
   EXPECT_NE(warnings[0].find("\"pap*\" matches no group"), std::string::npos) << warnings[0];
 }
 
+TEST(BuildNetwork, TetherOnALeafletNodeWarnsThatItHoldsNoPoint) {
+  // A physical point at a leaflet corner node: nodes are not fibre points (Eq. 6 uses edge
+  // midpoints and centres), so nothing is tethered there, and fibregen says so.
+  QuadMesh mesh = test::grid_mesh(2, 2, 1, 1);
+  mesh.points = {{"corner", {0}}};
+  std::vector<std::string> warnings;
+  const Network n = build(mesh, parse_fibregen_config(R"({"surfaces": {"*": {"E": 1, "thickness": 1}},
+      "tethers": {"corner": {"stiffness": 5}, "bottom": {"stiffness": 7}}})", "c.json"), &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("group 'corner' holds no network point"), std::string::npos) << warnings[0];
+  EXPECT_EQ(n.tethers.size(), 2u);  // the two "bottom" edge midpoints
+}
+
 TEST(BuildNetwork, ChordErrorsNameTheChord) {
   QuadMesh mesh = test::grid_mesh(2, 2, 1, 1);
   const std::string cfg = R"({"surfaces": {"*": {"E": 1, "thickness": 1}}, "chords": {"c*": {"E": 1, "area": 1}}})";

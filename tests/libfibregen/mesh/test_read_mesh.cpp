@@ -149,7 +149,7 @@ void expect_same_as_gmsh(const std::filesystem::path& file) {
 
 TEST(ReadMesh, OwnMshReaderMatchesGmsh) {
   for (const char* f : {"leaflet_chord_22.msh", "leaflet_chord_41.msh", "rectangle_quads_41.msh",
-                        "rectangle_quads_22.msh", "rectangle_triangles_22.msh"})
+                        "rectangle_quads_22.msh", "rectangle_triangles_22.msh", "rectangle_parametric_41.msh"})
     expect_same_as_gmsh(data / f);
 }
 

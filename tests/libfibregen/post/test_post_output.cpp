@@ -149,8 +149,8 @@ TEST(VtkOutput, SurfaceAndFibresReadBack) {
   const Stretched s;
   const auto dir = scratch("vtk");
   for (auto c : {VtkCompression::none, VtkCompression::lz4}) {
-    write_surface_vtp(dir / "surface.vtp", s.net, s.fields, c);
-    write_fibres_vtp(dir / "fibres.vtp", s.net, s.X, s.segments, c);
+    write_surface_vtp(dir / "surface.vtp", s.model, s.fields, c);
+    write_fibres_vtp(dir / "fibres.vtp", s.model, s.X, s.segments, c);
     const std::string head = slurp(dir / "surface.vtp").substr(0, 400);
     EXPECT_EQ(head.find("ZLib"), std::string::npos);
     EXPECT_EQ(head.find("LZ4") != std::string::npos, c == VtkCompression::lz4);

@@ -47,6 +47,8 @@ Row solve(int n) {
                                     ib::PressureSide::along_normal, ib::PressureSplit::even));
   ib::StaticOptions options;
   options.tolerance = 1e-10;
+  // BiCGSTAB preconditioned by the symmetric part's LDLT: sparse LU fill-in makes 64 x 64 slow.
+  if (n > 32) options.linear_solver = ib::LinearSolver::bicgstab_ldlt;
   const ib::StaticResult r = ib::solve_static(forces, net.points, options);
 
   const PostModel model = build_post_model(net, "membrane");
@@ -71,14 +73,16 @@ Row solve(int n) {
 
 TEST(StrainRefinement, ClampedSquareMembrane) {
   std::vector<Row> rows;
-  for (int n : {8, 16, 32, 64}) rows.push_back(solve(n));
   std::printf("\n| n x n | converged | centre deflection [mm] | max principal Green E1 | "
               "max principal eng. strain | max fibre strain (whole fibre) | max segment strain | "
               "fibre strain where E1 is max |\n|---|---|---|---|---|---|---|---|\n");
-  for (const Row& r : rows)
+  for (int n : {8, 16, 32, 64}) {
+    const Row r = rows.emplace_back(solve(n));
     std::printf("| %d x %d | %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |\n", r.n, r.n,
                 r.converged ? "yes" : "NO", r.deflection * 1e3, r.principal_green, r.principal_eng,
                 r.fibre, r.segment, r.fibre_at_principal);
+    std::fflush(stdout);
+  }
   for (const Row& r : rows) EXPECT_TRUE(r.converged) << r.n;
   // The fibre strain converges: successive changes shrink.
   const double d1 = std::abs(rows[2].fibre - rows[1].fibre), d2 = std::abs(rows[3].fibre - rows[2].fibre);

@@ -95,7 +95,7 @@ TEST(LaplaceSphereSlow, ConvergesWithTheGrid) {
   print_header();
   std::vector<std::pair<int, LaplaceResult>> rows;
   for (const int grid : {16, 24, 32, 48}) {
-    rows.emplace_back(grid, run_case(grid, 20));
+    rows.emplace_back(grid, run_case(grid, 200));
     print_row(grid, rows.back().second);
   }
   std::printf("    observed order of the jump error:");
