@@ -15,8 +15,11 @@
 #include <spdlog/spdlog.h>
 
 #include <charconv>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
+
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -53,6 +56,18 @@ fs::path find_plot_script() {
   const auto exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec && fs::is_regular_file(exe.parent_path() / "ibplot.py")) return exe.parent_path() / "ibplot.py";
   return fs::path(IB_SOURCE_DIR) / "tools" / "ibplot.py";
+}
+
+// At 1e6 elements ibpost touches ~1 GB of fresh arrays; on this kind of VM a 4 KiB page
+// fault is expensive (half the CPU of a first frame in perf). glibc backs large blocks
+// with transparent huge pages when its hugetlb tunable is set, read only at start-up: for a
+// large network, re-run once with it set (as tools/fibregen.cpp does for large meshes).
+void use_huge_pages_for_large_network(const fs::path& network, char** argv) {
+  std::error_code ec;
+  if (std::getenv("GLIBC_TUNABLES") != nullptr || fs::file_size(network, ec) < (32u << 20) || ec) return;
+  ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+  ::execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
+  ::unsetenv("GLIBC_TUNABLES");
 }
 
 }  // namespace
@@ -116,6 +131,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  use_huge_pages_for_large_network(network, argv);
   spdlog::set_level(quiet ? spdlog::level::warn : verbose ? spdlog::level::debug : spdlog::level::info);
 
   o.network = network;

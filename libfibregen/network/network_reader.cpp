@@ -254,7 +254,11 @@ class NetworkSax {
       case Raw::boolean: return raw.i ? "true" : "false";
       case Raw::integer: return fmt::format("{}", raw.i);
       case Raw::unsigned_integer: return fmt::format("{}", raw.u);
-      case Raw::floating: return fmt::format("{}", raw.d);
+      case Raw::floating: {  // 1.0, not 1: "expected an integer, got 1" would puzzle
+        std::string text = fmt::format("{}", raw.d);
+        if (text.find_first_of(".en") == std::string::npos) text += ".0";
+        return text;
+      }
       case Raw::string: {
         const std::string& s = *raw.s;
         return s.size() <= 40 ? fmt::format("the string \"{}\"", s)

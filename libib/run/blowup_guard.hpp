@@ -6,8 +6,8 @@
 //   - CFL = max |u| dt / h above guard.max_cfl,
 //   - the total energy growing by more than guard.energy_growth over guard.window steps
 //     (from step 4 window on: a load ramp's growth from zero is polynomial, not this),
-//   - without loads, the total energy above guard.energy_bound times its initial value
-//     (a passive system in a viscous fluid can only lose energy).
+//   - without loads or flow driving, the total energy above guard.energy_bound times its
+//     initial value (a passive system in a viscous fluid can only lose energy).
 
 #include "scene/scene.hpp"
 
@@ -32,7 +32,9 @@ struct GuardSample {
 
 class BlowupGuard {
  public:
-  // initial_energy: total energy of the run's first state (kept across a resume).
+  // has_loads: something does work on the system (pressure loads, flow driving), so the
+  // energy bound does not apply. initial_energy: total energy of the run's first state
+  // (kept across a resume).
   BlowupGuard(const GuardSpec& spec, bool has_loads, double initial_energy);
 
   // NaN/Inf in the positions; checked every step (cheap).

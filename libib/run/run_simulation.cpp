@@ -206,7 +206,8 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   }
   ResultsFolder folder(opt.output_dir, probe_columns(scene), resume_step, state.t);
   Outputs outputs(scene, folder, integ, flow_probes ? &*flow_probes : nullptr);
-  BlowupGuard guard(scene.guard, !scene.loads.empty(), initial_energy);
+  // Loads and flow driving do work on the system: its energy may then grow legitimately.
+  BlowupGuard guard(scene.guard, !scene.loads.empty() || scene.flow.has_value(), initial_energy);
   const auto meta = checkpoint_metadata(scene, grid, setup.X.cols(), initial_energy).dump();
 
   RunInfo info{&scene, &setup, opt.threads, resume_step};

@@ -50,6 +50,9 @@ FlowSpec parse_flow(JsonReader r, const fs::path& base, const Eigen::Vector3d& b
   }
   const auto name = r.string("waveform");
   f.waveform_file = (fs::path(name).is_absolute() ? fs::path(name) : base / name).lexically_normal();
+  if (!fs::is_regular_file(f.waveform_file))
+    r.fail("waveform", fmt::format("flow waveform file \"{}\" not found (looked for {}): cannot open it", name,
+                                   f.waveform_file.string()));
   f.unit = static_cast<FlowUnit>(r.choice("flow_unit", unit_names, 0));
   f.waveform = read_flow_waveform(f.waveform_file, f.unit, r.boolean("periodic", true));
   f.zone_centre = r.number("zone_centre", 0.0, 0.0, box[ax]);

@@ -23,7 +23,6 @@ bool same_pattern(const Eigen::SparseMatrix<double>& A, std::vector<int>& patter
 }  // namespace
 
 bool LinearSolve::factorize_lu(const Eigen::SparseMatrix<double>& K) {
-  ++factorizations_;
   if (!same_pattern(K, lu_pattern_) || !lu_analysed_) {
     lu_.analyzePattern(K);
     lu_analysed_ = true;
@@ -38,11 +37,6 @@ bool LinearSolve::factorize(const Eigen::SparseMatrix<double>& K) {
   K_.makeCompressed();
   lu_ready_ = false;
   if (kind_ == LinearSolver::sparse_lu) return factorize_lu(K_);
-  // Keep the last factorisation as the preconditioner while BiCGSTAB converged quickly with
-  // it (the tangent changes little between Newton iterations): the step stays exact.
-  if (ldlt_analysed_ && ldlt_.info() == Eigen::Success && last_krylov_ >= 0 &&
-      last_krylov_ <= reuse_below_ && K_.rows() == ldlt_.rows())
-    return true;
   Eigen::SparseMatrix<double> A(K_.transpose());
   A = 0.5 * (A + K_);
   A.makeCompressed();
@@ -51,8 +45,6 @@ bool LinearSolve::factorize(const Eigen::SparseMatrix<double>& K) {
     ldlt_analysed_ = true;
   }
   ldlt_.factorize(A);
-  ++factorizations_;
-  last_krylov_ = -1;
   return ldlt_.info() == Eigen::Success || factorize_lu(K_);
 }
 
@@ -65,9 +57,7 @@ bool LinearSolve::solve(const Eigen::VectorXd& r, Eigen::VectorXd& dx) {
     krylov.compute(K_);
     dx = krylov.solve(r);
     krylov_iterations_ += static_cast<int>(krylov.iterations());
-    last_krylov_ = static_cast<int>(krylov.iterations());
     if (krylov.info() == Eigen::Success && dx.allFinite()) return true;
-    last_krylov_ = reuse_below_ + 1;  // refactorise next time
     if (!factorize_lu(K_)) return false;  // BiCGSTAB failed: solve exactly
   }
   if (!lu_ready_) return false;

@@ -4,9 +4,7 @@
 //  - sparse_lu: Eigen's supernodal SparseLU (COLAMD ordering) of K itself;
 //  - bicgstab_ldlt: BiCGSTAB on K preconditioned by the LDLT factorisation of its symmetric
 //    part (K + K^T)/2, an exact Newton step at the cost of a Cholesky-type factorisation
-//    plus a few iterations; the factors are kept as the preconditioner of the next Newton
-//    iterations while BiCGSTAB needs few iterations with them, and it falls back to
-//    SparseLU where BiCGSTAB does not converge.
+//    plus a few iterations; it falls back to SparseLU where BiCGSTAB does not converge.
 // bench/bench_forces.cpp compares them. The symbolic analysis is reused while the sparsity
 // pattern stays the same.
 
@@ -29,8 +27,7 @@ class LinearSolve {
   // Solves with the last factorisation; returns false if no finite solution was found.
   bool solve(const Eigen::VectorXd& r, Eigen::VectorXd& dx);
 
-  int krylov_iterations() const { return krylov_iterations_; }  // totals, for benchmarks
-  int factorizations() const { return factorizations_; }
+  int krylov_iterations() const { return krylov_iterations_; }  // total, for benchmarks
 
  private:
   bool factorize_lu(const Eigen::SparseMatrix<double>& K);
@@ -51,9 +48,7 @@ class LinearSolve {
   Eigen::SparseMatrix<double> K_;  // the matrix of the iterative solve
   bool lu_analysed_ = false, ldlt_analysed_ = false, lu_ready_ = false;
   std::vector<int> lu_pattern_, ldlt_pattern_;  // outer + inner indices last analysed
-  int krylov_iterations_ = 0, factorizations_ = 0;
-  int last_krylov_ = -1;          // iterations of the last BiCGSTAB solve (-1: fresh factors)
-  static constexpr int reuse_below_ = 6;  // reuse the factors while BiCGSTAB needs no more
+  int krylov_iterations_ = 0;
 };
 
 }  // namespace ib

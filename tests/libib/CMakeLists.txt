@@ -11,11 +11,17 @@ add_library(ib_test_membrane_reference STATIC statics/membrane_reference.cpp)
 target_include_directories(ib_test_membrane_reference PUBLIC statics)
 target_link_libraries(ib_test_membrane_reference PRIVATE ib_warnings)
 ib_add_test(NAME test_membrane_reference SOURCES statics/test_membrane_reference.cpp LIBS ib_test_membrane_reference)
-add_library(ib_test_membrane_cases STATIC statics/membrane_cases.cpp)
-target_link_libraries(ib_test_membrane_cases PUBLIC ib::forces ib_test_quad_net PRIVATE ib_warnings)
+add_library(ib_test_membrane_cases STATIC statics/membrane_cases.cpp statics/membrane_tables.cpp)
+target_link_libraries(ib_test_membrane_cases
+  PUBLIC ib::statics ib_test_quad_net ib_test_membrane_reference GTest::gtest PRIVATE ib_warnings)
 target_include_directories(ib_test_membrane_cases PUBLIC statics)
 ib_add_test(NAME test_static_solver SOURCES statics/test_static_solver.cpp
             LIBS ib::statics ib_test_membrane_cases ib_test_membrane_reference)
+ib_add_test(NAME test_static_contact SOURCES statics/test_static_contact.cpp
+            LIBS ib::statics ib_test_membrane_cases)
+ib_add_test(NAME test_static_refinement SOURCES statics/test_static_refinement.cpp
+            LIBS ib_test_membrane_cases LABELS slow)
+# end forces and statics
 
 # ---- scene, output, driver (ib::run; issue 4) ----
 ib_add_test(NAME test_scene SOURCES scene/test_scene.cpp LIBS ib::run)
@@ -44,11 +50,10 @@ ib_add_test(NAME test_spread_interpolate SOURCES coupling/test_spread_interpolat
 ib_add_test(NAME test_navier_stokes_fft SOURCES fluid/test_navier_stokes_fft.cpp LIBS ib::core fmt::fmt)
 ib_add_test(NAME test_taylor_green SOURCES fluid/test_taylor_green.cpp LIBS ib::core fmt::fmt)
 ib_add_test(NAME test_ib_integrator SOURCES integrators/test_ib_integrator.cpp LIBS ib::core fmt::fmt)
-ib_add_test(NAME test_static_contact SOURCES statics/test_static_contact.cpp
-            LIBS ib::statics ib_test_membrane_cases)
 
 # ---- flow driving and probes (ib::flow; issue 7) ----
 ib_add_test(NAME test_flow_forcing SOURCES flow/test_flow_forcing.cpp LIBS ib::flow)
 ib_add_test(NAME test_flow_waveform SOURCES flow/test_flow_waveform.cpp LIBS ib::flow)
 ib_add_test(NAME test_valve_probes SOURCES flow/test_valve_probes.cpp LIBS ib::flow)
+ib_add_test(NAME test_flow_scene SOURCES flow/test_flow_scene.cpp LIBS ib::run)
 # end flow

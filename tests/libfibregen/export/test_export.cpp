@@ -31,7 +31,9 @@ Network leaflet_with_chord() {
       "tethers": {"annulus": {"stiffness": 1e4}, "papillary_*": {"stiffness": 1e5}}})", "c.json"), warnings);
 }
 
-std::filesystem::path temp(const std::string& name) { return std::filesystem::temp_directory_path() / ("fibregen_export_" + name); }
+std::filesystem::path temp(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("fibregen_export_" + std::to_string(::getpid()) + "_" + name);
+}
 
 TEST(IbamrExport, FilesHoldTheNetwork0Based) {
   const Network n = leaflet_with_chord();
@@ -67,6 +69,7 @@ TEST(IbamrExport, FilesHoldTheNetwork0Based) {
     EXPECT_EQ(k, t.stiffness);
   }
   EXPECT_FALSE(std::filesystem::exists(prefix.string() + ".vertex.tmp-" + std::to_string(::getpid())));
+  for (const char* suffix : {".vertex", ".spring", ".target"}) std::filesystem::remove(prefix.string() + suffix);
 }
 
 TEST(VtkExport, PolyDataHoldsPointsLinesAndData) {
@@ -95,6 +98,7 @@ TEST(VtkExport, PolyDataHoldsPointsLinesAndData) {
   for (vtkIdType k = 0; k < poly->GetNumberOfLines(); ++k)
     EXPECT_EQ(stiffness->GetTuple1(k), n.segments[static_cast<std::size_t>(k)].stiffness);
   EXPECT_EQ(poly->GetPointData()->GetArray("tether_stiffness")->GetTuple1(n.chords[0].points[0]), 1e5);
+  std::filesystem::remove(file);
 }
 
 }  // namespace

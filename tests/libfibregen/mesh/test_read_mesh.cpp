@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 namespace fg {
 namespace {
 
@@ -154,7 +156,8 @@ TEST(ReadMesh, OwnMshReaderMatchesGmsh) {
 }
 
 std::filesystem::path write_temp(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / ("fibregen_test_" + name);
+  // The pid keeps concurrent runs (two build folders) apart.
+  const auto p = std::filesystem::temp_directory_path() / ("fibregen_test_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(p) << text;
   return p;
 }
@@ -168,6 +171,7 @@ void expect_read_error(const std::filesystem::path& file, const std::string& nee
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos) << e.what();
   }
+  if (file.filename().string().rfind("fibregen_test_", 0) == 0) std::filesystem::remove(file);
 }
 
 TEST(ReadMesh, ErrorsNameTheFileAndTheProblem) {

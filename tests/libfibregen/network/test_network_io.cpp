@@ -304,6 +304,17 @@ TEST_F(NetworkIo, WriteRefusesAnInvalidNetworkAndLeavesNothing) {
   EXPECT_FALSE(fs::exists(file("net.json.tmp")));
 }
 
+TEST_F(NetworkIo, WriteIntoAMissingFolderFailsNamingTheFile) {
+  const fs::path target = file("no/such/folder/net.cbor");
+  try {
+    write_network(target, awkward_network());
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(target.string()), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(target));
+}
+
 TEST_F(NetworkIo, WriteReplacesAnExistingFile) {
   write_text(file("net.json"), "old");
   write_network(file("net.json"), awkward_network());
@@ -519,6 +530,7 @@ std::vector<BadCase> bad_cases() {
       // wrong types
       {"FormatNotAString", "/format", B::set, 1, "format", "expected a string"},
       {"VersionNotAnInteger", "/version", B::set, 1.5, "version", "expected an integer"},
+      {"VersionIsAFloat", "/version", B::set, 1.0, "version", "expected an integer, got 1.0"},
       {"CoordinateIsAString", "/points/0/1", B::set, "0.0", "points[0][1]", "expected a number"},
       {"CoordinateIsNull", "/points/0/1", B::set, nullptr, "points[0][1]", "expected a number"},
       {"IndexIsFractional", "/segments/0/0", B::set, 1.5, "segments[0][0]", "expected an integer"},

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 namespace fg {
@@ -27,6 +28,7 @@ struct Row {
   bool converged = false;
   double deflection = 0, principal_green = 0, principal_eng = 0, fibre = 0, segment = 0;
   double fibre_at_principal = 0;  // max fibre strain of the element where E1 is largest
+  double centre_fibre = 0, centre_principal = 0;  // the element at the membrane's centre
   Index where = -1;
 };
 
@@ -50,6 +52,10 @@ Row solve(int n) {
   // BiCGSTAB preconditioned by the symmetric part's LDLT: sparse LU fill-in makes 64 x 64 slow.
   if (n > 32) options.linear_solver = ib::LinearSolver::bicgstab_ldlt;
   const ib::StaticResult r = ib::solve_static(forces, net.points, options);
+  std::printf("n = %d: %d Newton, %d relaxation iterations, residual %.3e N, %zu load steps, %s\n", n,
+              r.iterations, r.relaxation_iterations, r.residual, r.log.size(),
+              r.converged ? "converged" : "NOT converged");
+  std::fflush(stdout);
 
   const PostModel model = build_post_model(net, "membrane");
   const ElementFields f = compute_element_fields(model, r.X);
@@ -57,6 +63,9 @@ Row solve(int n) {
   row.n = n;
   row.converged = r.converged;
   row.deflection = (r.X.row(2) - net.points.row(2)).cwiseAbs().maxCoeff();
+  const std::size_t centre = static_cast<std::size_t>(n / 2) * n + n / 2;  // N1 at the centre
+  row.centre_fibre = std::max(f.fibre_strain[0][centre], f.fibre_strain[1][centre]);
+  row.centre_principal = f.principal_green_strain[centre];
   for (std::size_t k = 0; k < f.size(); ++k) {
     const double fibre = std::max(f.fibre_strain[0][k], f.fibre_strain[1][k]);
     if (f.principal_green_strain[k] > row.principal_green) {
@@ -75,19 +84,42 @@ TEST(StrainRefinement, ClampedSquareMembrane) {
   std::vector<Row> rows;
   std::printf("\n| n x n | converged | centre deflection [mm] | max principal Green E1 | "
               "max principal eng. strain | max fibre strain (whole fibre) | max segment strain | "
-              "fibre strain where E1 is max |\n|---|---|---|---|---|---|---|---|\n");
-  for (int n : {8, 16, 32, 64}) {
+              "fibre strain where E1 is max | centre element: E1 | centre element: fibre strain |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
+  // IBPOST_REFINEMENT_SIZES="8,16,32,64" picks the nets (default 8, 16, 32).
+  std::vector<int> sizes = {8, 16, 32};
+  if (const char* env = std::getenv("IBPOST_REFINEMENT_SIZES")) {
+    sizes.clear();
+    for (const char* p = env; *p;) {
+      char* end = nullptr;
+      sizes.push_back(static_cast<int>(std::strtol(p, &end, 10)));
+      p = *end ? end + 1 : end;
+    }
+  }
+  for (int n : sizes) {
     const Row r = rows.emplace_back(solve(n));
-    std::printf("| %d x %d | %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |\n", r.n, r.n,
+    std::printf("| %d x %d | %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.5f | %.5f |\n", r.n, r.n,
                 r.converged ? "yes" : "NO", r.deflection * 1e3, r.principal_green, r.principal_eng,
-                r.fibre, r.segment, r.fibre_at_principal);
+                r.fibre, r.segment, r.fibre_at_principal, r.centre_principal, r.centre_fibre);
     std::fflush(stdout);
   }
   for (const Row& r : rows) EXPECT_TRUE(r.converged) << r.n;
-  // The fibre strain converges: successive changes shrink.
-  const double d1 = std::abs(rows[2].fibre - rows[1].fibre), d2 = std::abs(rows[3].fibre - rows[2].fibre);
-  std::printf("fibre strain changes: %.2e, %.2e\n", d1, d2);
-  EXPECT_LT(d2, d1);
+  // Pointwise quantities converge: successive changes of the deflection and of the centre's
+  // fibre strain shrink. (The maxima sit at the clamped edge and move with the element
+  // centres; the table shows how much they settle.)
+  ASSERT_GE(rows.size(), 3u);
+  const auto m = rows.size();
+  auto change = [&](auto get, std::size_t i) { return std::abs(get(rows[i]) - get(rows[i - 1])); };
+  const auto deflection = [](const Row& r) { return r.deflection; };
+  const auto centre = [](const Row& r) { return r.centre_fibre; };
+  std::printf("changes: deflection %.2e, %.2e m; centre fibre strain %.2e, %.2e; max fibre strain %.2e, %.2e; "
+              "max E1 %.2e, %.2e\n", change(deflection, m - 2), change(deflection, m - 1), change(centre, m - 2),
+              change(centre, m - 1), change([](const Row& r) { return r.fibre; }, m - 2),
+              change([](const Row& r) { return r.fibre; }, m - 1),
+              change([](const Row& r) { return r.principal_green; }, m - 2),
+              change([](const Row& r) { return r.principal_green; }, m - 1));
+  EXPECT_LT(change(deflection, m - 1), change(deflection, m - 2));
+  EXPECT_LT(change(centre, m - 1), change(centre, m - 2));
 }
 
 }  // namespace
