@@ -2,6 +2,7 @@
 # element math (Eqs. 7-8, Appendix A). Needs only Eigen, nlohmann-json and fmt, so libib
 # can link it without gmsh, assimp or CGAL.
 add_library(fg_network
+  network/atomic_file.cpp
   network/frame_io.cpp
   network/network_io.cpp
   network/network_reader.cpp
@@ -44,7 +45,6 @@ add_library(fg_fibregen
   build/sha256.cpp
   checks/mesh_checks.cpp
   checks/network_summary.cpp
-  export/atomic_file.cpp
   export/ibamr_export.cpp
   export/vtk_export.cpp
 )
@@ -61,7 +61,6 @@ add_library(fg_post
   post/element_fields.cpp
   post/frame_summary.cpp
   post/probe_series.cpp
-  post/atomic_file.cpp
   post/elements_csv.cpp
   post/summary_json.cpp
   post/pvd_series.cpp

@@ -14,6 +14,7 @@
 #include "export/ibamr_export.hpp"
 #include "export/vtk_export.hpp"
 #include "mesh/read_mesh.hpp"
+#include "network/atomic_file.hpp"
 #include "network/input_error.hpp"
 #include "network/network_io.hpp"
 
@@ -26,8 +27,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <string_view>
 
 namespace {
 
@@ -56,12 +59,31 @@ struct Options {
 // docs/benchmarks.md). glibc backs large malloc blocks with transparent huge pages when its
 // hugetlb tunable is set, which it reads only at start-up: for a large mesh, re-run once
 // with it set. Small meshes skip this (the extra start-up would cost more than it saves).
+//
+// The re-run gets argv unchanged (argv[0] included) and the environment plus two variables.
+// The marker alone stops a second exec, even where the loader drops GLIBC_TUNABLES from the
+// environment (set-user-ID programs), so this never loops. A user's own GLIBC_TUNABLES is left
+// alone (no re-run). If the exec fails (no /proc), fibregen carries on as it is, silently,
+// with the environment as it was.
+constexpr const char* huge_pages_marker = "FIBREGEN_HUGE_PAGES_RERUN";
+constexpr const char* huge_pages_tunable = "glibc.malloc.hugetlb=1";
+
 void use_huge_pages_for_large_mesh(const std::filesystem::path& mesh, char** argv) {
+  if (std::getenv(huge_pages_marker) != nullptr || std::getenv("GLIBC_TUNABLES") != nullptr) return;
   std::error_code ec;
-  if (std::getenv("GLIBC_TUNABLES") != nullptr || std::filesystem::file_size(mesh, ec) < (32u << 20) || ec) return;
-  ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
-  ::execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
+  const std::uintmax_t size = std::filesystem::file_size(mesh, ec);
+  if (ec || size < (std::uintmax_t{32} << 20)) return;
+  ::setenv("GLIBC_TUNABLES", huge_pages_tunable, 1);
+  ::setenv(huge_pages_marker, "1", 1);
+  ::execv("/proc/self/exe", argv);  // returns only on failure
   ::unsetenv("GLIBC_TUNABLES");
+  ::unsetenv(huge_pages_marker);
+}
+
+// True in the re-run that use_huge_pages_for_large_mesh started (for the log).
+bool rerun_with_huge_pages() {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  return std::getenv(huge_pages_marker) != nullptr && tunables != nullptr && std::string_view(tunables) == huge_pages_tunable;
 }
 
 void log_all(const std::vector<std::string>& warnings) {
@@ -70,7 +92,15 @@ void log_all(const std::vector<std::string>& warnings) {
 
 void run(const Options& o) {
   StageTimer timer;
+  if (rerun_with_huge_pages()) spdlog::info("large mesh: running with GLIBC_TUNABLES={}", huge_pages_tunable);
   const fg::FibregenConfig config = fg::read_fibregen_config(o.config);
+  // All outputs appear together or not at all: each is written to a temporary beside it, and
+  // all are renamed at the end, when every one was written (a failing --vtk leaves no network).
+  // Adding them now checks their directories before the work.
+  fg::AtomicFileGroup outputs;
+  const std::filesystem::path network_file = outputs.add(o.output);
+  const std::filesystem::path ibamr_prefix = o.ibamr.empty() ? o.ibamr : outputs.add_prefix(o.ibamr, fg::ibamr_suffixes);
+  const std::filesystem::path vtk_file = o.vtk.empty() ? o.vtk : outputs.add(o.vtk);
   std::vector<std::string> warnings;
   const fg::MeshImportOptions import{fg::metres_per_unit(config.unit), config.mesh_size};
   // Warnings explain later errors too (a merge before a degenerate element): print them either way.
@@ -110,10 +140,11 @@ void run(const Options& o) {
   }
 
   timer.lap();
-  fg::write_network(o.output, network);
+  fg::write_network(network_file, network);
   const double write_s = timer.lap();
-  if (!o.ibamr.empty()) fg::write_ibamr_structure(o.ibamr, network);
-  if (!o.vtk.empty()) fg::write_network_vtp(o.vtk, network);
+  if (!o.ibamr.empty()) fg::write_ibamr_structure(ibamr_prefix, network);
+  if (!o.vtk.empty()) fg::write_network_vtp(vtk_file, network);
+  outputs.commit();
   for (const auto& line : fg::summary_lines(network, fg::summarize_network(network))) spdlog::info("{}", line);
   spdlog::info("wrote {} in {:.2f} s", o.output.string(), write_s);
 }

@@ -114,7 +114,8 @@ int main(int argc, char** argv) {
                  "(default: the .vti in RESULTS_DIR nearest the chosen frame's step)");
   app.add_option("--slice-normal", slice_normal, "normal of the picture's grid plane: x, y or z")
       ->check(CLI::IsMember({"x", "y", "z"}))->capture_default_str();
-  app.add_option("--slice-at", o.slice_at, "coordinate of that plane [m] (default: the valve's centroid)");
+  app.add_option("--slice-at", o.slice_at, "coordinate of that plane [m] (default: through the tube axis of the "
+                 "run's flow block, else the valve's centroid)");
   app.add_option("--python", o.python, "Python with numpy and matplotlib")->capture_default_str();
   app.add_option("--plot-script", plot_script, "ibplot.py (default: next to ibpost, else the source tree)");
   app.add_flag("--verbose,-v", verbose, "more log output");

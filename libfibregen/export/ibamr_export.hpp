@@ -9,9 +9,13 @@
 
 #include "network/network.hpp"
 
+#include <array>
 #include <filesystem>
 
 namespace fg {
+
+// The files written for a prefix, in this order.
+inline constexpr std::array<const char*, 3> ibamr_suffixes{".vertex", ".spring", ".target"};
 
 void write_ibamr_structure(const std::filesystem::path& prefix, const Network& network);
 

@@ -2,7 +2,7 @@
 #include "export/vtk_export.hpp"
 
 #include "build/segment_owner.hpp"
-#include "export/atomic_file.hpp"
+#include "network/atomic_file.hpp"
 #include "network/input_error.hpp"
 
 #include <fmt/format.h>

@@ -36,7 +36,14 @@ void collect_instances(const aiNode* node, const aiMatrix4x4& parent, std::vecto
 QuadMesh read_assimp_mesh(const std::filesystem::path& file, const MeshImportOptions& options,
                           std::vector<std::string>& warnings) {
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_JoinIdenticalVertices);
+  const aiScene* scene = nullptr;
+  try {  // assimp reports failures by a null scene, but its readers may still throw: same error
+    scene = importer.ReadFile(file.string(), aiProcess_JoinIdenticalVertices);
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: assimp could not read it: {}", file.string(), e.what()));
+  } catch (...) {
+    throw InputError(fmt::format("{}: assimp could not read it (an exception of unknown type)", file.string()));
+  }
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw InputError(fmt::format("{}: assimp could not read it: {}", file.string(), importer.GetErrorString()));
 

@@ -1,9 +1,25 @@
 // The gmsh backend of read_mesh: .msh files (2.2 and 4.1), .geo scripts and STEP/IGES CAD,
 // all through gmsh's C++ API. This is the only translation unit that includes gmsh.h.
 //
-// gmsh 4.8.4 pitfalls handled here (docs/fibregen.md, TOOLCHAIN.md): the API throws
-// std::string; Mesh.Algorithm=8 segfaults, so quads come from Frontal-Delaunay (6) with
-// blossom full-quad recombination (3); IGES faces arrive unsewn (Geometry.OCCSewFaces=1).
+// gmsh 4.8.4 pitfalls handled here (docs/fibregen.md, TOOLCHAIN.md):
+// - The API throws std::string, and not always where it can be caught: an error raised inside
+//   gmsh's parallel meshing loop (Blossom recombination of a periodic OCC surface, as for
+//   geometry/ellipsoid.geo) ended in std::terminate. So gmsh runs with General.AbortOnError = 0,
+//   which makes it log errors and return, and every step checks gmsh's last error; anything it
+//   still throws, of whatever type, becomes an InputError naming the file.
+// - Mesh.Algorithm = 8 segfaults: quads come from Frontal-Delaunay (6) with Blossom full-quad
+//   recombination (3). For a .geo these are defaults set before the script runs, so a
+//   script's own meshing options win (ellipsoid.geo: simple recombination + subdivision).
+// - A .geo computes its transfinite counts from `mesh_size` while it is parsed, so the config's
+//   mesh_size goes in before gmsh::open, as Mesh.MeshSizeMin/Max and as the ONELAB number
+//   Parameters/mesh_size (geometry/README.md: scripts default mesh_size to Mesh.MeshSizeMax).
+// - IGES faces arrive unsewn: CAD shapes are healed and sewn after the import (healShapes),
+//   not by the Geometry.OCCFix* import options, whose small-face fix segfaults on the empty
+//   shape of an unreadable IGES file.
+// - OpenCASCADE returns CAD coordinates in millimetres whatever the file's unit (it converts
+//   from the unit in the IGES global section or the STEP length unit); Geometry.OCCTargetUnit
+//   cannot change that for IGES in 4.8 (it is applied before the first IGES reader exists and
+//   fails). So CAD nodes are scaled from millimetres, and mesh_size is converted to them.
 #include "mesh/read_mesh.hpp"
 #include "mesh/triangle_split.hpp"
 
@@ -25,6 +41,14 @@
 namespace fg {
 namespace {
 
+// gmsh's last error, as an InputError: with General.AbortOnError = 0 gmsh logs an error and
+// carries on, so each step looks whether it failed.
+void check_gmsh(const char* step) {
+  std::string error;
+  gmsh::logger::getLastError(error);
+  if (!error.empty()) throw InputError(fmt::format("gmsh could not {}: {}", step, error));
+}
+
 // One gmsh session per import: nothing of gmsh's global state outlives the call. OpenCASCADE's
 // IGES/STEP readers print to stdout whatever gmsh's verbosity, so stdout points to /dev/null
 // for the session (fibregen logs to stderr).
@@ -36,24 +60,45 @@ class GmshSession {
     const int null = ::open("/dev/null", O_WRONLY);
     if (saved_stdout_ >= 0 && null >= 0) ::dup2(null, STDOUT_FILENO);
     if (null >= 0) ::close(null);
-    gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::option::setNumber("General.Verbosity", 0);
+    try {
+      gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
+      initialized_ = true;
+      gmsh::option::setNumber("General.Terminal", 0);
+      gmsh::option::setNumber("General.Verbosity", 0);
+      gmsh::option::setNumber("General.AbortOnError", 0);  // log and return, never throw (see top)
+      // Nothing of an earlier session reaches this one: gmsh keeps its last error across
+      // finalize/initialize (gmsh::clear resets it), and ONELAB its parameters.
+      gmsh::clear();
+      gmsh::onelab::clear();
+    } catch (...) {
+      close();  // a constructor that throws gets no destructor call
+      throw;
+    }
   }
-  ~GmshSession() {
-    gmsh::finalize();
+  ~GmshSession() { close(); }
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+
+ private:
+  void close() noexcept {
+    if (initialized_) {
+      try {
+        gmsh::finalize();
+      } catch (...) {  // nothing to report: the import's own result or error stands
+      }
+      initialized_ = false;
+    }
     std::cout.flush();
     std::fflush(stdout);
     if (saved_stdout_ >= 0) {
       ::dup2(saved_stdout_, STDOUT_FILENO);
       ::close(saved_stdout_);
+      saved_stdout_ = -1;
     }
   }
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
 
- private:
   int saved_stdout_ = -1;
+  bool initialized_ = false;
 };
 
 // gmsh node tags -> dense indices into QuadMesh::nodes.
@@ -122,38 +167,50 @@ std::vector<Group> groups_of_dim(int dim) {
   return groups;
 }
 
-void set_quad_meshing_options(const MeshImportOptions& options) {
+// Quad meshing defaults and the target size [in the units gmsh meshes in]. Set before the
+// file is opened: a .geo reads mesh_size while it is parsed, and may override any of these.
+void set_quad_meshing_defaults(double mesh_size) {
   gmsh::option::setNumber("Mesh.Algorithm", 6);  // 8 segfaults in gmsh 4.8.4
   gmsh::option::setNumber("Mesh.RecombineAll", 1);
   gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 3);  // blossom full-quad
-  if (options.mesh_size > 0) {
-    gmsh::option::setNumber("Mesh.MeshSizeMin", options.mesh_size);
-    gmsh::option::setNumber("Mesh.MeshSizeMax", options.mesh_size);
+  if (mesh_size > 0) {
+    gmsh::option::setNumber("Mesh.MeshSizeMin", mesh_size);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", mesh_size);
+    gmsh::onelab::setNumber("Parameters/mesh_size", {mesh_size});
   }
+  check_gmsh("set the meshing options");
 }
 
-void load_model(const std::filesystem::path& file, MeshKind kind, const MeshImportOptions& options) {
+void load_model(const std::filesystem::path& file, MeshKind kind, double mesh_size) {
   switch (kind) {
     case MeshKind::gmsh_mesh:
       gmsh::open(file.string());
+      check_gmsh("read it");
       break;
     case MeshKind::gmsh_geometry:
+      set_quad_meshing_defaults(mesh_size);
       gmsh::open(file.string());
-      set_quad_meshing_options(options);  // after open: overrides the script's own choices
+      check_gmsh("run the script");
       gmsh::model::mesh::generate(2);
+      check_gmsh("mesh it");
       break;
     case MeshKind::cad: {
-      if (options.mesh_size <= 0)
-        throw InputError("a CAD file is meshed here and needs \"mesh_size\" in the config");
-      gmsh::option::setNumber("Geometry.OCCSewFaces", 1);  // IGES faces arrive unsewn
-      gmsh::option::setNumber("Geometry.OCCFixDegenerated", 1);
-      gmsh::option::setNumber("Geometry.OCCFixSmallEdges", 1);
-      gmsh::option::setNumber("Geometry.OCCFixSmallFaces", 1);
-      gmsh::vectorpair shapes;
+      if (mesh_size <= 0) throw InputError("a CAD file is meshed here and needs \"mesh_size\" in the config");
+      set_quad_meshing_defaults(mesh_size);
+      gmsh::vectorpair shapes, healed;
       gmsh::model::occ::importShapes(file.string(), shapes, false);
+      check_gmsh("import it");
+      if (shapes.empty()) throw InputError("gmsh could not import it: OpenCASCADE found no shapes in it");
+      // Healing after the import, not during it (Geometry.OCCFix* options): OpenCASCADE's
+      // small-face fix segfaults on the null shape of an unreadable IGES file. Sewing joins the
+      // faces that IGES delivers unsewn; no solids are made (only surfaces are meshed).
+      gmsh::model::occ::healShapes(healed, {}, 1e-8, /*fixDegenerated=*/true, /*fixSmallEdges=*/true,
+                                   /*fixSmallFaces=*/true, /*sewFaces=*/true, /*makeSolids=*/false);
+      check_gmsh("repair it");
       gmsh::model::occ::synchronize();
-      set_quad_meshing_options(options);
+      check_gmsh("import it");
       gmsh::model::mesh::generate(2);
+      check_gmsh("mesh it");
       break;
     }
     case MeshKind::assimp:
@@ -242,14 +299,25 @@ QuadMesh extract_mesh(const MeshImportOptions& options, std::vector<std::string>
 
 QuadMesh read_gmsh_mesh(const std::filesystem::path& file, MeshKind kind, const MeshImportOptions& options,
                         std::vector<std::string>& warnings) {
+  MeshImportOptions gmsh_units = options;  // what gmsh's coordinates are in; mesh_size in them
+  if (kind == MeshKind::cad) {
+    constexpr double metres_per_occ_unit = 1e-3;  // OpenCASCADE works in mm (see top)
+    gmsh_units.mesh_size = options.mesh_size * options.unit_scale / metres_per_occ_unit;
+    gmsh_units.unit_scale = metres_per_occ_unit;
+  }
+  // Every failure leaves here as an InputError naming the file, whatever gmsh throws.
   try {
     GmshSession session;
-    load_model(file, kind, options);
-    return extract_mesh(options, warnings);
-  } catch (const std::string& gmsh_error) {  // gmsh 4.8 throws its last error message
-    throw InputError(fmt::format("{}: gmsh: {}", file.string(), gmsh_error.empty() ? "could not read the file" : gmsh_error));
+    load_model(file, kind, gmsh_units.mesh_size);
+    return extract_mesh(gmsh_units, warnings);
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", file.string(), e.what()));
+  } catch (const std::string& gmsh_error) {  // gmsh 4.8 throws its last error message
+    throw InputError(fmt::format("{}: gmsh: {}", file.string(), gmsh_error.empty() ? "could not read the file" : gmsh_error));
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: gmsh: {}", file.string(), e.what()));
+  } catch (...) {
+    throw InputError(fmt::format("{}: gmsh failed (an exception of unknown type)", file.string()));
   }
 }
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iterator>
+#include <span>
 #include <vector>
 
 #include <fmt/format.h>
@@ -32,6 +33,12 @@ class ChunkedFile {
   bool at_end() { return pos_ == end_ && !refill(); }
   char get() const { return *pos_; }
   void advance() { ++pos_; }
+  // The next chunk as a whole (empty at the end), for readers that scan in place
+  // (json_sax_lexer.hpp); not to be mixed with get/advance on the same file.
+  std::span<const char> read_chunk() {
+    refill();
+    return {pos_, end_};
+  }
 
  private:
   [[gnu::noinline]] bool refill() {

@@ -9,6 +9,7 @@
 // child. The JSON path of any value is rebuilt from the stack, only when a message needs it.
 #include "network/chunked_file.hpp"
 #include "network/input_error.hpp"
+#include "network/json_sax_lexer.hpp"
 #include "network/network_codec.hpp"
 #include "network/network_schema.hpp"
 
@@ -128,6 +129,11 @@ class NetworkSax {
     if (top.seen & bit) fail(value_path(), "this field appears more than once");
     top.seen |= bit;
     return true;
+  }
+
+  // From JsonSaxLexer: a syntax error at a line and column of the file.
+  [[noreturn]] void syntax_error(std::uint64_t line, std::uint64_t column, std::string_view what) const {
+    fail(value_path(), fmt::format("not valid JSON: syntax error at line {}, column {}: {}", line, column, what));
   }
 
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
@@ -365,9 +371,12 @@ NetworkEncoding network_encoding(const fs::path& file) {
 Network parse_network(const fs::path& file, NetworkEncoding encoding) {
   ChunkedFile input(file);
   auto sax = std::make_unique<NetworkSax>(file.string(), encoding, input.size());
-  const auto format = encoding == NetworkEncoding::json ? json::input_format_t::json : json::input_format_t::cbor;
-  if (!json::sax_parse(ByteIterator(input), ByteIterator(), sax.get(), format, /*strict=*/true))
-    throw InputError(fmt::format("{}: not a valid network file", file.string()));  // not reached: errors throw
+  // JSON through our own lexer (json_sax_lexer.hpp says why), CBOR through nlohmann's.
+  const bool parsed = encoding == NetworkEncoding::json
+                          ? JsonSaxLexer(input, *sax).parse()
+                          : json::sax_parse(ByteIterator(input), ByteIterator(), sax.get(),
+                                            json::input_format_t::cbor, /*strict=*/true);
+  if (!parsed) throw InputError(fmt::format("{}: not a valid network file", file.string()));  // not reached: errors throw
 
   return finish(sax->target());
 }

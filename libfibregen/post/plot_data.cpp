@@ -1,6 +1,6 @@
 #include "post/plot_data.hpp"
 
-#include "post/atomic_file.hpp"
+#include "network/atomic_file.hpp"
 
 #include <fmt/format.h>
 

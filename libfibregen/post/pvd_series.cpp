@@ -1,6 +1,6 @@
 #include "post/pvd_series.hpp"
 
-#include "post/atomic_file.hpp"
+#include "network/atomic_file.hpp"
 
 #include <fmt/format.h>
 

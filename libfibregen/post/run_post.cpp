@@ -1,9 +1,9 @@
 #include "post/run_post.hpp"
 
+#include "network/atomic_file.hpp"
 #include "network/frame_io.hpp"
 #include "network/input_error.hpp"
 #include "network/network_io.hpp"
-#include "post/atomic_file.hpp"
 #include "post/elements_csv.hpp"
 #include "post/frame_summary.hpp"
 #include "post/plot_data.hpp"
@@ -153,6 +153,34 @@ Eigen::Matrix3Xd load_positions(const PostOptions& o, const FrameSource& src, co
   return X;
 }
 
+// The default plane of the fluid picture: through the tube axis (Fig. 15) when run.json's
+// scene has a flow block whose axis lies in planes of the chosen normal, else through the
+// valve's centroid at the chosen frame (X: the frame's points, where the valve sits in the
+// fluid grid; the network's own points may be placed elsewhere by the scene's transform).
+double default_slice_at(const PostOptions& o, const Eigen::Matrix3Xd& X) {
+  const double centroid = X.cols() > 0 ? X.row(o.slice_normal).mean() : 0.0;
+  if (!o.results) return centroid;
+  const fs::path file = *o.results / "run.json";
+  if (!fs::is_regular_file(file)) return centroid;
+  try {  // run.json was read and checked before; a scene without a usable flow block is no error
+    const auto j = nlohmann::json::parse(std::ifstream(file));
+    const auto& flow = j.at("scene").at("flow");
+    const auto axis = flow.at("axis").get<std::vector<double>>();
+    const auto centre = flow.at("centre").get<std::vector<double>>();
+    if (axis.size() != 3 || centre.size() != 2) return centroid;
+    const int a = static_cast<int>(std::max_element(axis.begin(), axis.end(),
+                                                    [](double p, double q) { return std::abs(p) < std::abs(q); }) -
+                                   axis.begin());
+    if (a == o.slice_normal) return centroid;  // a plane across the tube: keep the valve's
+    // centre holds the other two coordinates in increasing axis order (docs/scene-format.md).
+    const int other = o.slice_normal < a ? o.slice_normal : o.slice_normal - 1;
+    spdlog::debug("fluid picture: plane through the tube axis, {} = {}", "xyz"[o.slice_normal], centre[other]);
+    return centre[other];
+  } catch (const nlohmann::json::exception&) {
+    return centroid;
+  }
+}
+
 // The trailing number of a file name ("fluid_000000120.vti" -> 120), or -1.
 std::int64_t trailing_number(const fs::path& p) {
   const std::string s = p.stem().string();
@@ -210,7 +238,7 @@ struct PlotInputs {
   const ElementFields* fields = nullptr;
   double time = 0.0;
   std::optional<fs::path> probes, snapshot;
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double slice_at = NAN;  // the picture's plane coordinate [m]
 };
 
 void make_plots(const PostOptions& o, const PlotInputs& in, const fs::path& dir, PostReport& report) {
@@ -251,8 +279,9 @@ void make_plots(const PostOptions& o, const PlotInputs& in, const fs::path& dir,
                  "--flow", o.probe_columns.flow, "--out", (plots / "probes.png").string()}, report);
 
   if (in.snapshot) {
-    const double at = std::isfinite(o.slice_at) ? o.slice_at : in.centroid[o.slice_normal];
-    const FluidSlice s = read_fluid_slice(*in.snapshot, o.slice_normal, at);
+    const FluidSlice s = read_fluid_slice(*in.snapshot, o.slice_normal, in.slice_at);
+    spdlog::info("fluid picture: |u| on the grid plane {} = {:.6g} m of {}", "xyz"[s.normal_axis], s.at,
+                 in.snapshot->string());
     write_npy(data / "speed.npy", s.speed.data(), {static_cast<std::size_t>(s.nv), static_cast<std::size_t>(s.nu)});
     const auto trace = plane_trace(*in.nodes, s.normal_axis, s.at);
     write_npy(data / "trace.npy", trace.empty() ? nullptr : trace[0].data(), {trace.size(), 4});
@@ -360,7 +389,7 @@ PostReport run_post(const PostOptions& o) {
     in.time = frames.back().time;
     in.probes = probe_file;
     in.snapshot = snapshot;
-    in.centroid = net.points.rowwise().mean();
+    in.slice_at = std::isfinite(o.slice_at) ? o.slice_at : default_slice_at(o, last_X);
     make_plots(o, in, out->dir(), report);
   }
   if (o.export_network) {

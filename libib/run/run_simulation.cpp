@@ -18,8 +18,11 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <tuple>
+#include <utility>
 
 namespace ib {
 namespace {
@@ -149,6 +152,43 @@ std::string blowup_message(const GuardSample& g, const std::string& what, const 
   return msg;
 }
 
+// Mode "static-ib" (the paper's quasi-static analysis, Section 2.5.1): the dynamic run with
+// its loads ramped, stopped once the system has come to rest under the full load.
+struct SettleCheck {
+  bool active = false;
+  double load_time = 0.0;       // the longest ramp: every load is final from here on [s]
+  StaticIbSpec tol;
+  Eigen::Matrix3Xd X_ref;       // the points at the previous output
+  bool have_ref = false;
+  bool settled = false;
+  double max_speed = 0.0;       // max |u| over the nodes at the last check [m/s]
+  double max_dx = 0.0;          // max |X - X_ref| over the points at the last check [m]
+
+  // At an output time: the fluid at rest (max |u|) and the points no longer moving (max
+  // |dX| over the output interval), both under the final loads.
+  bool check(const IbState& s, double speed) {
+    max_speed = speed;
+    max_dx = have_ref && s.X.cols() > 0 ? (s.X - X_ref).colwise().norm().maxCoeff() : HUGE_VAL;
+    X_ref = s.X;
+    have_ref = true;
+    settled = s.t >= load_time * (1.0 - 1e-12) && max_speed < tol.velocity_tolerance &&
+              max_dx < tol.displacement_tolerance;
+    return settled;
+  }
+};
+
+// The net structural force at the end of a static-ib run: at rest, the fluid exerts no
+// force on the points (u = 0 makes the viscous stress vanish and, for an open surface, the
+// pressure cannot jump across it), so the force models must balance pointwise up to what
+// the kernel cannot see: ||F||_2, and relative to the largest model's ||F_m||_2.
+std::pair<double, double> structural_residual(const ForceSum& forces, const Eigen::Matrix3Xd& X, double t) {
+  if (forces.empty() || X.cols() == 0) return {0.0, 0.0};
+  const double r = total_force(forces, X, t).norm();
+  double scale = 0.0;
+  for (const auto& m : forces.models()) scale = std::max(scale, total_force(*m, X, t).norm());
+  return {r, scale > 0.0 ? r / scale : 0.0};
+}
+
 RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   const auto t_start = Clock::now();
   RunTimes times;
@@ -203,6 +243,15 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
     if (scene.initial_velocity.type == InitialVelocity::taylor_green)
       set_taylor_green(grid, scene.initial_velocity.amplitude, state.u);
     initial_energy = integ.kinetic_energy(state) + integ.elastic_energy(state);
+  }
+  SettleCheck settle;
+  if (scene.mode == RunMode::static_ib) {
+    settle.active = true;
+    settle.tol = scene.static_ib;
+    for (const auto& l : scene.loads) settle.load_time = std::max(settle.load_time, l.ramp);
+    // After a resume from a checkpoint between outputs the first interval would be short.
+    settle.X_ref = state.X;
+    settle.have_ref = !resume_step || *resume_step % scene.time.output_stride == 0;
   }
   ResultsFolder folder(opt.output_dir, probe_columns(scene), resume_step, state.t);
   Outputs outputs(scene, folder, integ, flow_probes ? &*flow_probes : nullptr);
@@ -268,6 +317,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
 
     if (output && log_to_console) spdlog::info("{}", format_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic}));
     progress.update(n, state.t);
+    if (settle.active && output && settle.check(state, g.max_speed)) break;
     if (opt.stop_after_step >= 0 && n >= opt.stop_after_step) break;
   }
   progress.finish();
@@ -278,11 +328,31 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
                    fmt::join(v.opening, ", "), fmt::join(v.closing, ", "), v.threshold);
 
   // ---- finish ------------------------------------------------------------------------------
-  const bool interrupted = summary.ok && state.step < T.num_steps;
+  const bool interrupted = summary.ok && state.step < T.num_steps && !settle.settled;
   if (summary.ok && !interrupted) {
     const auto t0 = Clock::now();
     write_checkpoint(folder.checkpoint_path(), checkpoint_of(state, meta));
     times.checkpoint += seconds_since(t0);
+  }
+  if (settle.active) {
+    std::tie(summary.residual, summary.relative_residual) = structural_residual(setup.forces, state.X, state.t);
+    summary.max_speed = settle.max_speed;
+    summary.max_displacement_change = settle.max_dx;
+    // Not at rest by time.end: failed, but the checkpoint lets --resume go on with a larger end.
+    if (summary.ok && !interrupted && !settle.settled) {
+      summary.ok = false;
+      summary.failure = fmt::format(
+          "{}: static-ib: not at rest by time.end = {:.6g} s: max |u| = {:.3e} m/s (tolerance {:.3e}), "
+          "max |dX| over the last output interval = {:.3e} m (tolerance {:.3e}); the last frame and "
+          "the checkpoint hold the state reached (--resume with a larger end continues it)",
+          scene.file.string(), T.end, settle.max_speed, settle.tol.velocity_tolerance, settle.max_dx,
+          settle.tol.displacement_tolerance);
+    }
+    if (!opt.quiet && !interrupted)
+      spdlog::info("static-ib: {} at t = {:.6g} s (loads final from t = {:.6g} s): max |u| = {:.3e} m/s, "
+                   "max |dX| per output = {:.3e} m, residual ||F|| = {:.3e} N ({:.3e} of the largest force model)",
+                   settle.settled ? "at rest" : "NOT at rest", state.t, settle.load_time, settle.max_speed,
+                   settle.max_dx, summary.residual, summary.relative_residual);
   }
   summary.steps = state.step;
   summary.time = state.t;
@@ -290,7 +360,18 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   times.total = summary.wall_seconds;
   times.steps = state.step - first_step;
   const char* status = !summary.ok ? "failed" : interrupted ? "interrupted" : "completed";
-  folder.write_run_json(run_json(info, status, summary, times, integ.timings()));
+  json j = run_json(info, status, summary, times, integ.timings());
+  if (settle.active)
+    j["static_ib"] = {{"converged", settle.settled},
+                      {"time", state.t},
+                      {"load_time", settle.load_time},
+                      {"max_speed", settle.max_speed},
+                      {"max_displacement_change", settle.max_dx},
+                      {"velocity_tolerance", settle.tol.velocity_tolerance},
+                      {"displacement_tolerance", settle.tol.displacement_tolerance},
+                      {"residual", summary.residual},
+                      {"relative_residual", summary.relative_residual}};
+  folder.write_run_json(j);
   return summary;
 }
 
@@ -300,12 +381,9 @@ RunSummary run_simulation(const Scene& scene, const RunOptions& options) {
   switch (scene.mode) {
     case RunMode::dynamic: return run_dynamic(scene, options);
     case RunMode::statics: return run_static(scene, options);
-    case RunMode::static_ib: break;
+    case RunMode::static_ib: return run_dynamic(scene, options);
   }
-  throw fg::InputError(fmt::format(
-      "{}: mode: \"static-ib\" (quasi-static IB with fluid) is not implemented yet; use "
-      "\"static\" (structure only) or \"dynamic\" with a ramped load",
-      scene.file.string()));
+  throw fg::InputError(fmt::format("{}: mode: unknown run mode", scene.file.string()));
 }
 
 }  // namespace ib

@@ -5,7 +5,8 @@
 //   loop    step -> guard -> output (frames, probes, log, snapshots) -> checkpoint;
 //   finish  final checkpoint, run.json with timings.
 // Mode "static" solves the structure alone (ib::statics) and writes its equilibrium as
-// one frame. Bad input throws fg::InputError; a blow-up returns a failed summary (the tool
+// one frame. Mode "static-ib" is the dynamic loop with the loads ramped, stopped at the first
+// output (after the ramps) where the fluid and the points are at rest (StaticIbSpec). Bad input throws fg::InputError; a blow-up returns a failed summary (the tool
 // exits 1) after keeping the last good checkpoint.
 
 #include "fluid/fft_planning.hpp"
@@ -39,7 +40,11 @@ struct RunSummary {
   double wall_seconds = 0.0;
   // Mode "static":
   int iterations = 0;
-  double residual = 0.0;
+  double residual = 0.0;  // ||F||_2 of the force models at the result [N] (also "static-ib")
+  // Mode "static-ib" (at the last settle check):
+  double relative_residual = 0.0;       // residual / the largest force model's ||F_m||_2
+  double max_speed = 0.0;               // max |u| over the grid nodes [m/s]
+  double max_displacement_change = 0.0; // max |dX| over the last output interval [m]
 };
 
 RunSummary run_simulation(const Scene& scene, const RunOptions& options);

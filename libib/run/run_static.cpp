@@ -32,7 +32,7 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
   so.tolerance = scene.statics.tolerance;
   so.max_newton_iterations = scene.statics.max_iterations;
   so.first_step = scene.statics.first_step;
-  so.max_step = std::max(so.max_step, so.first_step);
+  so.max_step = std::max(scene.statics.max_step, so.first_step);
   so.dynamic_relaxation = scene.statics.dynamic_relaxation;
 
   ResultsFolder folder(opt.output_dir, {});
@@ -73,6 +73,7 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
                  {"iterations", r.iterations},
                  {"relaxation_iterations", r.relaxation_iterations},
                  {"residual", r.residual},
+                 {"force_scale", r.force_scale},
                  {"load_steps", steps}};
   folder.write_run_json(j);
   if (!opt.quiet)

@@ -1,10 +1,13 @@
 #include "run/scene_setup.hpp"
 
+#include "forces/contact_penalty.hpp"
 #include "forces/network_forces.hpp"
 #include "network/input_error.hpp"
 #include "network/network_io.hpp"
 
 #include <fmt/format.h>
+
+#include <algorithm>
 
 namespace ib {
 
@@ -41,6 +44,28 @@ SceneSetup setup_scene(const Scene& scene) {
       if (t.stiffness > s.stiffest.stiffness)
         s.stiffest = {fmt::format("tether {} (point {}) of {}", k, t.point, name), t.stiffness};
     }
+  }
+
+  // Penalty contact between the regions of a network that share no point (leaflets that
+  // coapt must not pass through each other; issue 7).
+  for (std::size_t k = 0; k < s.structures.size(); ++k) {
+    const StructureSpec& spec = scene.structures[k];
+    if (spec.contact_distance <= 0.0) continue;
+    const PlacedStructure& p = s.structures[k];
+    double stiffness = spec.contact_stiffness;
+    if (stiffness <= 0.0 && !p.net.segments.empty()) {  // default: the median segment stiffness
+      std::vector<double> st;
+      st.reserve(p.net.segments.size());
+      for (const auto& g : p.net.segments) st.push_back(g.stiffness);
+      std::nth_element(st.begin(), st.begin() + static_cast<std::ptrdiff_t>(st.size() / 2), st.end());
+      stiffness = st[st.size() / 2];
+    }
+    auto contact = make_region_contact(p.net, p.offset, ContactParams{spec.contact_distance, stiffness});
+    if (!contact)
+      throw fg::InputError(fmt::format("{}: structures[{}].contact: network {} has no two regions that share "
+                                       "no point, so there is nothing to keep apart",
+                                       scene.file.string(), k, p.file.string()));
+    s.forces.add(std::move(contact));
   }
 
   // A load applies to the named region in every network that has it.

@@ -83,6 +83,11 @@ StructureSpec parse_structure(JsonReader r, const fs::path& base) {
                                   s.network.string()));
   s.translate = r.vec3("translate", Eigen::Vector3d::Zero());
   if (auto rot = r.object("rotate")) s.rotation = rotation_of(s, *rot);
+  if (auto c = r.object("contact")) {
+    s.contact_distance = c->number("distance", 1.0e-9, 1.0);
+    s.contact_stiffness = c->number("stiffness", 0.0, 0.0, huge);
+    c->finish();
+  }
   r.finish();
   return s;
 }
@@ -195,8 +200,26 @@ StaticSpec parse_static(JsonReader r) {
   StaticSpec s;
   s.tolerance = r.number("tolerance", s.tolerance, 1.0e-15, 1.0);
   s.max_iterations = static_cast<int>(r.integer("max_iterations", s.max_iterations, 1, 100000));
-  s.first_step = r.number("first_step", s.first_step, 1.0e-6, 1.0);
+  if (r.has("load_steps")) {
+    for (const char* k : {"first_step", "max_step"})
+      if (r.has(k)) r.fail(k, "give either load_steps (equal steps) or first_step/max_step (adaptive), not both");
+    s.load_steps = static_cast<int>(r.integer("load_steps", 1, 1000000));
+    s.first_step = s.max_step = 1.0 / s.load_steps;
+  } else {
+    s.first_step = r.number("first_step", s.first_step, 1.0e-6, 1.0);
+    s.max_step = r.number("max_step", std::max(s.max_step, s.first_step), 1.0e-6, 1.0);
+    if (s.max_step < s.first_step)
+      r.fail("max_step", fmt::format("expected at least first_step = {}, got {}", s.first_step, s.max_step));
+  }
   s.dynamic_relaxation = r.boolean("dynamic_relaxation", s.dynamic_relaxation);
+  r.finish();
+  return s;
+}
+
+StaticIbSpec parse_static_ib(JsonReader r) {
+  StaticIbSpec s;
+  s.velocity_tolerance = r.number("velocity_tolerance", s.velocity_tolerance, 1.0e-300, huge);
+  s.displacement_tolerance = r.number("displacement_tolerance", s.displacement_tolerance, 1.0e-300, huge);
   r.finish();
   return s;
 }
@@ -267,6 +290,13 @@ Scene parse_scene(const json& j, const fs::path& file) {
   for_each_element(r, "loads", [&](JsonReader e) { scene.loads.push_back(parse_load(std::move(e))); });
   if (auto g = r.object("guard")) scene.guard = parse_guard(std::move(*g));
   if (auto s = r.object("static")) scene.statics = parse_static(std::move(*s));
+  if (auto s = r.object("static_ib")) {
+    if (scene.mode != RunMode::static_ib)
+      s->fail("", fmt::format("options of mode \"static-ib\", but the mode is \"{}\"", to_string(scene.mode)));
+    scene.static_ib = parse_static_ib(std::move(*s));
+  }
+  if (scene.mode == RunMode::static_ib && scene.flow)
+    r.fail("flow", "mode \"static-ib\" is the valve in fluid at rest: it takes no flow driving");
   r.finish();
   return scene;
 }
@@ -295,6 +325,8 @@ json scene_to_json(const Scene& s) {
       e["rotate"] = {{"axis", vec_json(st.rotate_axis)}, {"angle_deg", st.rotate_angle_deg}};
     else if (st.rotate_kind == "euler")
       e["rotate"] = {{"euler_deg", vec_json(st.euler_deg)}};
+    if (st.contact_distance > 0.0)
+      e["contact"] = {{"distance", st.contact_distance}, {"stiffness", st.contact_stiffness}};
     j["structures"].push_back(std::move(e));
   }
   j["fluid"] = {{"density", s.fluid.density},
@@ -334,8 +366,13 @@ json scene_to_json(const Scene& s) {
                 {"energy_bound", s.guard.energy_bound}};
   j["static"] = {{"tolerance", s.statics.tolerance},
                  {"max_iterations", s.statics.max_iterations},
+                 {"load_steps", s.statics.load_steps},
                  {"first_step", s.statics.first_step},
+                 {"max_step", s.statics.max_step},
                  {"dynamic_relaxation", s.statics.dynamic_relaxation}};
+  if (s.mode == RunMode::static_ib)
+    j["static_ib"] = {{"velocity_tolerance", s.static_ib.velocity_tolerance},
+                      {"displacement_tolerance", s.static_ib.displacement_tolerance}};
   return j;
 }
 

@@ -25,7 +25,7 @@ namespace ib {
 enum class RunMode {
   dynamic,    // fibres in fluid, explicit IB time stepping (Sections 2.1, 2.5)
   statics,    // "static": the structure alone, no fluid (Newton equilibrium, issue 7)
-  static_ib,  // "static-ib": the paper's quasi-static IB analysis (not implemented yet)
+  static_ib,  // "static-ib": the paper's quasi-static IB analysis (fluid at rest, loads ramped, run to rest)
 };
 
 enum class ProbeType { pressure, velocity };
@@ -43,6 +43,10 @@ struct StructureSpec {
   Eigen::Vector3d rotate_axis = Eigen::Vector3d::UnitZ();  // axis-angle: unit axis
   double rotate_angle_deg = 0.0;                           // axis-angle: angle [deg]
   Eigen::Vector3d euler_deg = Eigen::Vector3d::Zero();     // euler: intrinsic z-y'-x'' [deg]
+  // Penalty contact between the network's regions that share no point (forces/contact_penalty.hpp):
+  // off when contact_distance is 0. contact_stiffness 0: the median segment stiffness.
+  double contact_distance = 0.0;   // [m]
+  double contact_stiffness = 0.0;  // [N/m]
 };
 
 struct FluidSpec {
@@ -109,11 +113,24 @@ struct GuardSpec {
 // Options of the structure-only static solver (mode "static", ib::statics). The loads'
 // ramps define the load path: the equilibrium is sought at the longest ramp time, where
 // every load has its final value, in load steps along it.
+// The load steps: `load_steps` N gives N equal steps of 1/N (halved where Newton fails);
+// otherwise adaptive from `first_step`, doubled after easy steps up to `max_step`.
 struct StaticSpec {
-  double tolerance = 1.0e-9;    // relative residual ||F|| / (largest force model's ||F_m||)
+  double tolerance = 1.0e-9;    // ||F|| <= tolerance x max(largest ||F_m||, s_max x mean rest length)
   int max_iterations = 60;      // Newton iterations per load step
+  int load_steps = 0;           // N equal load steps; 0: adaptive (first_step, max_step)
   double first_step = 0.1;      // first load step, a fraction of the full load
+  double max_step = 0.5;        // largest load step, a fraction of the full load
   bool dynamic_relaxation = true;  // fall back to dynamic relaxation where Newton fails
+};
+
+// Stopping rule of the quasi-static IB analysis (mode "static-ib", Section 2.5.1 of the
+// paper: the valve in fluid at rest, the pressure applied slowly, run until it settles).
+// Checked at every output time once every load has reached its final value (the longest
+// ramp); `time.end` is the time limit: a run that has not settled by then fails.
+struct StaticIbSpec {
+  double velocity_tolerance = 1.0e-5;      // max |u| over the grid nodes [m/s]
+  double displacement_tolerance = 1.0e-7;  // max |X(t) - X(t - output_every)| over the points [m]
 };
 
 struct Scene {
@@ -130,6 +147,7 @@ struct Scene {
   std::vector<LoadSpec> loads;
   GuardSpec guard;
   StaticSpec statics;
+  StaticIbSpec static_ib;
   std::optional<FlowSpec> flow;           // the flow block (scene/flow_scene.hpp)
   std::vector<FlowProbeSpec> flow_probes;  // probes of type pressure_drop, flow_rate, orifice_area, displacement
 

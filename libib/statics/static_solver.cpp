@@ -14,14 +14,50 @@ namespace {
 Eigen::Map<const Eigen::VectorXd> as_vector(const Eigen::Matrix3Xd& A) { return {A.data(), A.size()}; }
 
 // The size of the forces in balance: the largest ||F_m||_2 over the models.
-double force_scale(const ForceSum& forces, const Eigen::Matrix3Xd& X, double t) {
+double balance_scale(const ForceSum& forces, const Eigen::Matrix3Xd& X, double t) {
   double s = 0.0;
   for (const auto& m : forces.models()) s = std::max(s, total_force(*m, X, t).norm());
   return s;
 }
 
-double converged_below(const ForceSum& forces, const Eigen::Matrix3Xd& X, double t, const StaticOptions& o) {
-  return o.tolerance * force_scale(forces, X, t) + o.force_tolerance;
+// The trace of each off-diagonal 3x3 block of K, T(i, j) = sum_a K(3i+a, 3j+a), i != j: the
+// coupling stiffness of points i and j (s for a spring at rest, spring_kernel.hpp).
+Eigen::SparseMatrix<double> coupling_traces(const Eigen::SparseMatrix<double>& K) {
+  std::vector<Eigen::Triplet<double>> w;
+  w.reserve(static_cast<std::size_t>(K.nonZeros()) / 3);
+  for (Eigen::Index c = 0; c < K.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it)
+      if (it.row() / 3 != c / 3 && it.row() % 3 == c % 3)
+        w.emplace_back(static_cast<int>(it.row() / 3), static_cast<int>(c / 3), it.value());
+  Eigen::SparseMatrix<double> T(K.rows() / 3, K.cols() / 3);
+  T.setFromTriplets(w.begin(), w.end());  // sums the three axes
+  return T;
+}
+
+}  // namespace
+
+double structure_force_scale(const Eigen::SparseMatrix<double>& K, const Eigen::Matrix3Xd& X) {
+  const Eigen::SparseMatrix<double> T = coupling_traces(K);
+  double s_max = 0.0, length = 0.0;
+  Eigen::Index pairs = 0;
+  for (Eigen::Index j = 0; j < T.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(T, j); it; ++it) {
+      if (it.row() >= j) continue;
+      s_max = std::max(s_max, std::abs(it.value()));
+      length += (X.col(it.row()) - X.col(j)).norm();
+      ++pairs;
+    }
+  return pairs > 0 ? s_max * length / static_cast<double>(pairs) : 0.0;
+}
+
+namespace {
+
+// The convergence threshold (static_solver.hpp): tolerance x max(the forces in balance,
+// f_s) + force_tolerance. The floor f_s makes it reachable at zero load, where the forces in
+// balance vanish and a purely relative test asks for a residual below round-off.
+double converged_below(const ForceSum& forces, const Eigen::Matrix3Xd& X, double t, const StaticOptions& o,
+                       double f_s) {
+  return o.tolerance * std::max(balance_scale(forces, X, t), f_s) + o.force_tolerance;
 }
 
 // The pre-tension of the continuation: zero-rest-length springs on every coupling of the
@@ -93,17 +129,40 @@ double roundoff_floor(const Eigen::SparseMatrix<double>& K, const Eigen::Matrix3
   return 64 * std::numeric_limits<double>::epsilon() * s.norm();
 }
 
-// Newton with a backtracking (Armijo) line search on ||G|| from X, updated in place.
-// Converged when ||G|| <= max(tol, round-off floor); fails when the line search finds no
-// decrease.
+// The damping matrix D of the Levenberg-Marquardt shift K + lambda D: per point the mean
+// |diagonal entry| of its 3x3 block, the same on its three axes (so that D does not favour
+// an axis: a flat membrane at rest has no stiffness at all along its normal), floored at
+// 1e-6 of the largest so that a point with no stiffness yet still gets a finite step.
+Eigen::SparseMatrix<double> point_damping(const Eigen::SparseMatrix<double>& K) {
+  const Eigen::Index n = K.rows() / 3;
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index c = 0; c < K.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it)
+      if (it.row() == c) d[c / 3] += std::abs(it.value()) / 3;
+  const double floor = 1e-6 * std::max(d.maxCoeff(), std::numeric_limits<double>::min());
+  Eigen::SparseMatrix<double> D(K.rows(), K.cols());
+  D.reserve(Eigen::VectorXi::Constant(K.cols(), 1));
+  for (Eigen::Index k = 0; k < K.rows(); ++k) D.insert(k, k) = std::max(d[k / 3], floor);
+  D.makeCompressed();
+  return D;
+}
+
+// Newton with a Levenberg-Marquardt shift and a backtracking (Armijo) line search on ||G||
+// from X, updated in place. Each iteration solves (K + lambda D) dx = G: lambda = 0 is
+// Newton's step; where K is singular or the step does not decrease ||G|| (a stress-free
+// membrane has no stiffness along its normal: the first step from it), lambda grows x10
+// (from 1e-6) until a step is accepted, a short, damped step along D^-1 G; after each
+// accepted step lambda shrinks x10 and becomes 0 below 1e-8, so that the last iterations are
+// Newton's (quadratic convergence). `lambda` carries over between calls (load steps).
+// Converged when ||G|| <= max(tol, round-off floor); fails when lambda exceeds 1e6.
 NewtonOutcome newton(const System& sys, Eigen::Matrix3Xd& X, double tol, int max_iterations,
-                     LinearSolve& solver) {
-  constexpr double armijo = 1e-4;
+                     LinearSolve& solver, double& lambda) {
+  constexpr double armijo = 1e-4, lambda_first = 1e-6, lambda_zero = 1e-8, lambda_max = 1e6;
   constexpr int max_halvings = 8;
   NewtonOutcome out;
   Eigen::Matrix3Xd G = sys.residual(X);
   out.residual = G.norm();
-  Eigen::SparseMatrix<double> K;
+  Eigen::SparseMatrix<double> K, A, D;
   Eigen::VectorXd dx;
   for (out.iterations = 0;; ++out.iterations) {
     if (!std::isfinite(out.residual)) return out;
@@ -117,31 +176,46 @@ NewtonOutcome newton(const System& sys, Eigen::Matrix3Xd& X, double tol, int max
       return out;
     }
     if (out.iterations == max_iterations) return out;
-    if (!solver.factorize(K) || !solver.solve(as_vector(G), dx)) return out;
-    const Eigen::Map<const Eigen::Matrix3Xd> DX(dx.data(), 3, X.cols());
+    D = point_damping(K);
     bool accepted = false;
-    double a = 1.0;
-    for (int h = 0; h <= max_halvings && !accepted; ++h, a *= 0.5) {
-      Eigen::Matrix3Xd Xn = X + a * DX;
-      Eigen::Matrix3Xd Gn = sys.residual(Xn);
-      const double rn = Gn.norm();
-      if (std::isfinite(rn) && rn <= (1.0 - armijo * a) * out.residual) {
-        X = std::move(Xn);
-        G = std::move(Gn);
-        out.residual = rn;
-        accepted = true;
+    while (!accepted) {
+      A = lambda > 0.0 ? Eigen::SparseMatrix<double>(K + lambda * D) : K;
+      if (solver.factorize(A) && solver.solve(as_vector(G), dx)) {
+        const Eigen::Map<const Eigen::Matrix3Xd> DX(dx.data(), 3, X.cols());
+        double a = 1.0;
+        for (int h = 0; h <= max_halvings && !accepted; ++h, a *= 0.5) {
+          Eigen::Matrix3Xd Xn = X + a * DX;
+          Eigen::Matrix3Xd Gn = sys.residual(Xn);
+          const double rn = Gn.norm();
+          if (std::isfinite(rn) && rn <= (1.0 - armijo * a) * out.residual) {
+            X = std::move(Xn);
+            G = std::move(Gn);
+            out.residual = rn;
+            accepted = true;
+          }
+        }
+      }
+      if (accepted) {
+        lambda = lambda * 0.1 < lambda_zero ? 0.0 : lambda * 0.1;
+      } else {
+        lambda = lambda > 0.0 ? 10.0 * lambda : lambda_first;
+        if (lambda > lambda_max) {
+          lambda = 0.0;
+          return out;
+        }
       }
     }
-    if (!accepted) return out;
   }
 }
 
 // Pre-tension continuation at load t: solve F - mu S X = 0 for mu = mu_0, mu_0/4, ... from
 // X, each from the last, then mu = 0. Newton on the pre-tensioned system is regular even at
 // a flat membrane at rest length; as mu falls, the load's own tension takes over. A failed
-// continuation step is retried with a gentler reduction.
+// continuation step is retried with a gentler reduction. (Since the Levenberg-Marquardt
+// shift handles the stress-free start, this is a second fallback; its pre-tension pulls
+// free edges inwards, so it suits clamped membranes rather than leaflets.)
 NewtonOutcome pretension_continuation(const ForceSum& forces, double t, Eigen::Matrix3Xd& X,
-                                      const StaticOptions& o, LinearSolve& solver) {
+                                      const StaticOptions& o, double f_s, LinearSolve& solver) {
   constexpr double mu_0 = 0.1, mu_last = 1e-7;
   NewtonOutcome total;
   Eigen::SparseMatrix<double> K;
@@ -153,8 +227,9 @@ NewtonOutcome pretension_continuation(const ForceSum& forces, double t, Eigen::M
     const System sys{forces, t, mu, &S};
     Eigen::Matrix3Xd Xt = X_done;
     // The continuation steps need only be solved loosely; the last (mu = 0) exactly.
-    const double tol = mu > 0.0 ? 1e-3 * force_scale(forces, Xt, t) : converged_below(forces, Xt, t, o);
-    const NewtonOutcome n = newton(sys, Xt, tol, o.max_newton_iterations, solver);
+    const double tol = mu > 0.0 ? 1e-3 * balance_scale(forces, Xt, t) : converged_below(forces, Xt, t, o, f_s);
+    double lambda = 0.0;
+    const NewtonOutcome n = newton(sys, Xt, tol, o.max_newton_iterations, solver, lambda);
     total.iterations += n.iterations;
     total.residual = n.residual;
     if (n.converged) {
@@ -180,13 +255,17 @@ NewtonOutcome pretension_continuation(const ForceSum& forces, double t, Eigen::M
 StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, const StaticOptions& o) {
   StaticResult res;
   res.X = X0;
-  std::vector<Eigen::Triplet<double>> probe;
-  const bool has_tangent = forces.add_tangent(X0, o.t_end, probe);
-  probe = {};
+  Eigen::SparseMatrix<double> K0;
+  const bool has_tangent = tangent_matrix(forces, X0, 0.0, K0);
+  // f_s from the couplings at the start; a model without a tangent has none, and then the
+  // test is relative to the forces in balance alone (plus force_tolerance).
+  const double f_s = o.force_scale > 0.0 ? o.force_scale : has_tangent ? structure_force_scale(K0, X0) : 0.0;
+  res.force_scale = f_s;
+  K0 = {};
 
   LinearSolve solver(o.linear_solver);
   const double t_end = o.t_end;
-  double t = 0.0, dt = o.first_step * t_end, dt_prev = 0.0;
+  double t = 0.0, dt = o.first_step * t_end, dt_prev = 0.0, lambda = 0.0;
   std::optional<Eigen::Matrix3Xd> X_prev;  // the equilibrium before the last, for the predictor
 
   // The start may not be in equilibrium at t = 0 (pre-tension): solve there first.
@@ -198,8 +277,8 @@ StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, co
     if (X_prev && dt_prev > 0.0) X += (step / dt_prev) * (res.X - *X_prev);  // secant predictor
     LoadStepLog entry{t_try, step, 0, 0.0, false, "newton"};
     if (has_tangent) {
-      const NewtonOutcome n = newton({forces, t_try}, X, converged_below(forces, X, t_try, o),
-                                     o.max_newton_iterations, solver);
+      const NewtonOutcome n = newton({forces, t_try}, X, converged_below(forces, X, t_try, o, f_s),
+                                     o.max_newton_iterations, solver, lambda);
       entry.iterations = n.iterations;
       entry.residual = n.residual;
       entry.converged = n.converged;
@@ -207,7 +286,7 @@ StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, co
       if (!n.converged) {
         res.log.push_back(entry);
         X = res.X;
-        const NewtonOutcome c = pretension_continuation(forces, t_try, X, o, solver);
+        const NewtonOutcome c = pretension_continuation(forces, t_try, X, o, f_s, solver);
         entry = {t_try, step, c.iterations, c.residual, c.converged, "newton with pre-tension"};
         res.iterations += c.iterations;
       }
@@ -218,16 +297,17 @@ StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, co
       X = res.X;
       RelaxationOptions ro;
       ro.max_iterations = o.max_relaxation_iterations;
-      ro.tolerance = converged_below(forces, X, t_try, o);
+      ro.tolerance = converged_below(forces, X, t_try, o, f_s);
       const RelaxationResult r = relax(forces, t_try, X, ro);
       res.relaxation_iterations += r.iterations;
       entry = {t_try, step, r.iterations, r.residual, r.converged, "relaxation"};
-      if (!r.converged && has_tangent) {
+      if (!r.converged && has_tangent && std::isfinite(r.residual)) {
         // Relaxation got past what stopped Newton (a mechanism, a snap) but converges
         // slowly near equilibrium: let Newton finish from where it got to.
         res.log.push_back(entry);
-        const NewtonOutcome n = newton({forces, t_try}, X, converged_below(forces, X, t_try, o),
-                                       o.max_newton_iterations, solver);
+        lambda = 0.0;
+        const NewtonOutcome n = newton({forces, t_try}, X, converged_below(forces, X, t_try, o, f_s),
+                                       o.max_newton_iterations, solver, lambda);
         res.iterations += n.iterations;
         entry = {t_try, step, n.iterations, n.residual, n.converged, "newton after relaxation"};
       }
@@ -241,13 +321,14 @@ StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, co
       res.X = std::move(X);
       res.residual = entry.residual;
       t = t_try;
-      if (entry.method == "newton" && entry.iterations <= 6) dt = std::min(2.0 * dt, o.max_step * t_end);
+      if (!first && entry.method == "newton" && entry.iterations <= 6) dt = std::min(2.0 * dt, o.max_step * t_end);
       first = false;
     } else if (first || smallest || !has_tangent) {
       break;  // no equilibrium at the smallest step (or at the unloaded start)
     } else {
       dt = std::max(0.5 * step, o.min_step * t_end);
       X_prev.reset();  // the predictor may be what failed
+      lambda = 0.0;
     }
   }
   res.load_factor = t_end > 0.0 ? t / t_end : 1.0;

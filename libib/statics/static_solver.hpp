@@ -2,20 +2,30 @@
 // Structure-only static equilibrium (issue 7, scene mode "static"): find X with
 //   F(X, t_end) = 0,   F = the sum of springs, tethers, follower pressure and contact,
 // without fluid. Newton's method on the analytic tangent K = -dF/dX (non-symmetric with a
-// follower load), globalised three ways:
+// follower load), globalised four ways:
 //  - load stepping along the pseudo time t of the load ramps (the ramps define the load
 //    path; loads are full at t_end), the step halved on failure and grown after easy steps;
+//  - a Levenberg-Marquardt shift, solving (K + lambda D) dx = F with D the per-point mean
+//    |diagonal| of K: lambda grows where K is singular or Newton's step does not reduce
+//    ||F|| (a stress-free leaflet has no stiffness along its normal, so the first step of a
+//    load path from zero load is singular) and falls to 0 as the iterates converge;
 //  - a backtracking line search on the residual norm ||F||;
-//  - pre-tension continuation where Newton fails: solve F - mu S X = 0 for decreasing mu,
+//  - pre-tension continuation where that fails: solve F - mu S X = 0 for decreasing mu,
 //    each from the last, then mu = 0; S X are zero-rest-length springs on every coupling of
-//    the tangent (an isotropic pre-tension). It removes the zero-stiffness mechanism of a
-//    flat membrane at rest length and of edge midpoints whose fibre family is slack
-//    (DESIGN.md: "start from pre-tension or a good guess"), and it is removed again;
+//    the tangent (an isotropic pre-tension, DESIGN.md: "start from pre-tension or a good
+//    guess"), removed again;
 // and where Newton still fails at the smallest load step, dynamic relaxation (kinetic
 // damping) at that load, after which Newton resumes.
 //
-// Convergence: ||F||_2 <= tolerance * f_ref + force_tolerance, with f_ref the largest
-// ||F_m||_2 over the force models at the current state (the size of the forces in balance),
+// Convergence: ||F||_2 <= tolerance * max(f_ref, f_s) + force_tolerance, with
+//  - f_ref the largest ||F_m||_2 over the force models at the current state (the size of
+//    the forces in balance: the external load and the spring forces that carry it), and
+//  - f_s the force scale of the structure, s_max * L_mean: the stiffest coupling between
+//    two points (a spring's stiffness s) times the mean distance of coupled points (about
+//    the mean rest length), i.e. the force of a unit strain of the stiffest spring. It keeps
+//    the test reachable at zero load, where f_ref is zero (or round-off) and a purely
+//    relative test would ask for a residual below round-off; tolerance 1e-9 then means a
+//    residual below the force of a 1e-9 strain of the stiffest spring;
 // or ||F||_2 at the round-off floor 64 eps || |K| |X| || (stiff tethers in absolute
 // coordinates cancel large terms).
 
@@ -35,6 +45,7 @@ struct StaticOptions {
   int max_newton_iterations = 40;  // per load step (and per continuation step)
   double tolerance = 1e-9;         // relative residual
   double force_tolerance = 0.0;    // absolute residual [N], added to the relative one
+  double force_scale = 0.0;        // f_s [N]; 0: structure_force_scale at the start
   LinearSolver linear_solver = LinearSolver::bicgstab_ldlt;
   bool dynamic_relaxation = true;  // fall back to it where Newton fails
   int max_relaxation_iterations = 20000;  // per fallback
@@ -55,9 +66,15 @@ struct StaticResult {
   int iterations = 0;         // Newton iterations over all load steps
   int relaxation_iterations = 0;
   double residual = 0.0;      // ||F||_2 at X, at the load reached [N]
+  double force_scale = 0.0;   // f_s of the convergence test [N] (above)
   bool converged = false;     // the full load was reached in equilibrium
   std::vector<LoadStepLog> log;
 };
+
+// f_s = s_max L_mean from a tangent K at positions X (above): s_max the largest |trace| of
+// K's off-diagonal 3x3 blocks (s for a spring at rest), L_mean the mean distance of the
+// coupled points. Tethers touch only the diagonal blocks and do not enter. [N]
+double structure_force_scale(const Eigen::SparseMatrix<double>& K, const Eigen::Matrix3Xd& X);
 
 // Solves from the initial positions X0 (3 x #points [m]). With no analytic tangent from some
 // model, relaxation alone is used.

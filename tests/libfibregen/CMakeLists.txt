@@ -1,5 +1,7 @@
 ib_add_test(NAME test_quad_reconstruction SOURCES element/test_quad_reconstruction.cpp LIBS fg::network)
 ib_add_test(NAME test_network_io SOURCES network/test_network_io.cpp LIBS fg::network)
+ib_add_test(NAME test_json_sax_lexer SOURCES network/test_json_sax_lexer.cpp LIBS fg::network)
+ib_add_test(NAME test_atomic_file SOURCES network/test_atomic_file.cpp LIBS fg::network)
 # ibpost (issue 5)
 ib_add_test(NAME test_surface_strain SOURCES element/test_surface_strain.cpp LIBS fg::network)
 ib_add_test(NAME test_element_fields SOURCES post/test_element_fields.cpp LIBS fg::post)

@@ -19,6 +19,8 @@ ib_add_test(NAME test_static_solver SOURCES statics/test_static_solver.cpp
             LIBS ib::statics ib_test_membrane_cases ib_test_membrane_reference)
 ib_add_test(NAME test_static_contact SOURCES statics/test_static_contact.cpp
             LIBS ib::statics ib_test_membrane_cases)
+ib_add_test(NAME test_static_load_path SOURCES statics/test_static_load_path.cpp
+            LIBS ib::statics ib_test_membrane_cases)
 ib_add_test(NAME test_static_refinement SOURCES statics/test_static_refinement.cpp
             LIBS ib_test_membrane_cases LABELS slow)
 # end forces and statics
@@ -36,7 +38,7 @@ target_compile_definitions(ib_test_membrane_case PRIVATE IB_BINARY_DIR="${PROJEC
 # grid-convergence study (LABELS slow; results in docs/validation.md).
 ib_add_test(NAME test_resume SOURCES run/test_resume.cpp LIBS ib::run ib_test_membrane_case)
 ib_add_test(NAME test_blowup_guard SOURCES run/test_blowup_guard.cpp LIBS ib::run ib_test_membrane_case)
-foreach(_case laplace_sphere ellipsoid_relaxation)
+foreach(_case laplace_sphere ellipsoid_relaxation static_ib)
   ib_add_test(NAME test_${_case} SOURCES run/test_${_case}.cpp LIBS ib::run ib_test_membrane_case)
   ib_add_test(NAME test_${_case}_slow SOURCES run/test_${_case}.cpp LIBS ib::run ib_test_membrane_case LABELS slow)
   target_compile_definitions(test_${_case}_slow PRIVATE IB_SLOW_CASES)

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -44,9 +45,9 @@ class FibregenCli : public ::testing::Test {
   }
   fs::path path(const std::string& name) const { return dir_ / name; }
 
-  Result fibregen(const std::string& args) const {
+  Result fibregen(const std::string& args, const std::string& env = "") const {
     const fs::path log = dir_ / "log.txt";
-    const std::string command = std::string(FIBREGEN_EXE) + " " + args + " > " + log.string() + " 2>&1";
+    const std::string command = env + std::string(FIBREGEN_EXE) + " " + args + " > " + log.string() + " 2>&1";
     const int status = std::system(command.c_str());
     std::ifstream in(log);
     std::stringstream text;
@@ -256,6 +257,85 @@ TEST_F(FibregenCli, GapBelowTwiceTheGridSpacingWarns) {
   EXPECT_NE(r.output.find("below 2 h"), std::string::npos) << r.output;
   r = fibregen(mesh.string() + " -c " + cfg.string() + " -o " + path("n.json").string() + " --grid-spacing 1e-5");
   EXPECT_EQ(r.output.find("below 2 h"), std::string::npos) << r.output;
+}
+
+
+// Every output appears only when all of them were written: an --ibamr prefix in a directory
+// that does not exist used to leave the network written (it was written first).
+TEST_F(FibregenCli, OutputsAreAllOrNothing) {
+  const fs::path cfg = file("c.json", leaflet_config);
+  const std::string mesh = (data / "leaflet_chord_41.msh").string();
+  expect_input_error(data / "leaflet_chord_41.msh", cfg, {"missing/net.vertex", "no directory"},
+                     "--ibamr " + path("missing/net").string() + " --vtk " + path("net.vtp").string());
+  EXPECT_FALSE(fs::exists(path("net.vtp")));
+  // The last rename fails (the --vtk target is a directory): the files renamed before it go too.
+  fs::create_directory(path("net.vtp"));
+  expect_input_error(data / "leaflet_chord_41.msh", cfg, {"net.vtp", "cannot write it"},
+                     "--ibamr " + path("net").string() + " --vtk " + path("net.vtp").string());
+  for (const char* f : {"net.vertex", "net.spring", "net.target"}) EXPECT_FALSE(fs::exists(path(f))) << f;
+  EXPECT_TRUE(fs::is_empty(path("net.vtp")));
+  // And a missing output directory is named before any work is done.
+  const Result r = fibregen(mesh + " -c " + cfg.string() + " -o " + path("nowhere/net.json").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("nowhere/net.json: cannot write it: there is no directory"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(" quads, "), std::string::npos) << "the mesh was read first:\n" << r.output;
+}
+
+// .geo input: the config's mesh_size reaches a transfinite script (counts fixed when parsed),
+// geometry/ellipsoid.geo meshes with its own quad recipe, and a gmsh failure is an input error.
+TEST_F(FibregenCli, GeoScripts) {
+  const fs::path membrane = fs::path(IB_SOURCE_DIR) / "geometry/membrane_square.geo";
+  for (const auto& [size, quads] : {std::pair{"2.0", 25}, std::pair{"1.0", 100}}) {
+    const fs::path cfg = file("c.json", std::string(R"({"unit": "mm", "mesh_size": )") + size +
+                                            R"(, "surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4}}})");
+    const Result r = fibregen(membrane.string() + " -c " + cfg.string() + " -o " + path("m.json").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(fg::read_network(path("m.json")).elements.size(), static_cast<std::size_t>(quads)) << "mesh_size " << size;
+  }
+  const fs::path cfg = file("e.json", R"({"unit": "mm", "mesh_size": 1.0, "surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4}}})");
+  const Result r = fibregen((fs::path(IB_SOURCE_DIR) / "geometry/ellipsoid.geo").string() + " -c " + cfg.string() + " -o " +
+                            path("e.json").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(fg::read_network(path("e.json")).regions.at(0).name, "ellipsoid");
+  expect_input_error(file("blossom_sphere.geo", "SetFactory(\"OpenCASCADE\");\nSphere(1) = {0, 0, 0, 1};\n"
+                                                "Mesh.RecombinationAlgorithm = 3;\n"),
+                     cfg, {"blossom_sphere.geo", "gmsh could not mesh it", "periodic surfaces"});
+  expect_input_error(file("syntax.geo", "Point(1) = {0, 0, 0};\nnot geo;\n"), cfg, {"syntax.geo", "syntax error"});
+}
+
+// Meshes over 32 MB re-run fibregen once with glibc's huge-page tunable: the re-run gets the
+// arguments exactly (paths with spaces here), happens once (the test ends), and not at all
+// when the user set GLIBC_TUNABLES or for small meshes.
+TEST_F(FibregenCli, LargeMeshRerunsOnceWithHugePages) {
+  std::string msh = msh22(strip_nodes, {fmt_quad(1, 2, 5, 4), fmt_quad(2, 3, 6, 5)});
+  msh += "$Comments\n";  // an unknown section, skipped by the reader: 33 MB without a big mesh
+  const std::string line(1023, 'x');
+  for (int k = 0; k < 33 * 1024; ++k) msh += line + "\n";
+  msh += "$EndComments\n";
+  const fs::path mesh = file("big mesh.msh", msh);
+  ASSERT_GT(fs::file_size(mesh), std::uintmax_t{32} << 20);
+  const fs::path cfg = file("c 1.json", any_material);
+  auto quoted = [](const fs::path& p) { return std::string(1, '\'').append(p.string()).append(1, '\''); };
+  const std::string args = quoted(mesh) + " -c " + quoted(cfg) + " -o " + quoted(path("net 1.json"));
+  const std::string rerun = "large mesh: running with GLIBC_TUNABLES=glibc.malloc.hugetlb=1";
+  Result r = fibregen(args);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find(rerun), std::string::npos) << r.output;
+  EXPECT_EQ(fg::read_network(path("net 1.json")).elements.size(), 2u);
+  r = fibregen(args + " --quiet");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(r.output.empty()) << r.output;  // --quiet reached the re-run
+  r = fibregen("--grid-spacing 1e-4 " + args);  // options before the mesh
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("gap check"), std::string::npos) << r.output;
+  const std::string own_tunables = "GLIBC_TUNABLES=glibc.malloc.hugetlb=0 ";
+  r = fibregen(args, own_tunables);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find(rerun), std::string::npos) << r.output;
+  r = fibregen((data / "leaflet_chord_41.msh").string() + " -c " + file("l.json", leaflet_config).string() + " -o " +
+               path("small.json").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find(rerun), std::string::npos) << r.output;
 }
 
 }  // namespace

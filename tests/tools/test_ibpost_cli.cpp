@@ -242,5 +242,44 @@ TEST_F(IbpostCli, Pictures) {
   EXPECT_TRUE(fs::is_regular_file(root / "noplot" / "elements.csv"));
 }
 
+// The fluid picture's default plane is where the valve is in the fluid grid (the frames'
+// positions, not the network's own, which a scene may translate), or through the tube axis
+// when run.json's scene has a flow block.
+TEST_F(IbpostCli, FluidPicturePlane) {
+  // The frames hold the net moved by -5 mm in y (centroid y = -2.5 mm; the network's own
+  // centroid is at +2.5 mm). The snapshot's y nodes are -3 ... 3 mm.
+  for (int step = 0; step < 3; ++step) {
+    Frame f = read_frame(results / "frames" / frame_file_name(step));
+    f.points.row(1).array() -= 5e-3;
+    write_frame(results / "frames" / frame_file_name(step), f);
+  }
+  fs::create_directories(results / "snapshots");
+  write_snapshot(results / "snapshots" / "fluid_000000002.vti");
+  // The plane is chosen and logged before Python is called: /bin/true stands in for it (the
+  // pictures themselves are checked in Pictures), which keeps this test quick.
+  const std::string args =
+      net_file.string() + " " + results.string() + " --no-vtk --no-csv --no-summary --python /bin/true";
+  ToolRun r = ibpost(args + " -o " + (root / "a").string(), root / "log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::printf("%s", r.output.c_str());
+  const bool centroid_plane = r.output.find("grid plane y = -0.002 m") != std::string::npos ||
+                              r.output.find("grid plane y = -0.003 m") != std::string::npos;
+  EXPECT_TRUE(centroid_plane) << r.output;
+
+  // A run whose scene has a tube along z with its axis at (x, y) = (0, 1 mm).
+  const nlohmann::json run = {
+      {"structures", {{{"network", net_file.string()}, {"first_point", 0}, {"points", net.num_points()}}}},
+      {"points", net.num_points()},
+      {"scene", {{"flow", {{"axis", {0.0, 0.0, 1.0}}, {"centre", {0.0, 1e-3}}, {"radius", 2e-3}}}}}};
+  std::ofstream(results / "run.json") << run.dump();
+  r = ibpost(args + " -o " + (root / "b").string(), root / "log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::printf("%s", r.output.c_str());
+  EXPECT_NE(r.output.find("grid plane y = 0.001 m"), std::string::npos) << r.output;
+  r = ibpost(args + " --slice-normal x -o " + (root / "c").string(), root / "log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("grid plane x = 0 m"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace fg

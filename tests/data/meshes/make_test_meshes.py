@@ -48,9 +48,12 @@ subprocess.run(["gmsh", "-0", "/tmp/fibregen_rect.geo", "-format", "step", "-o",
                capture_output=True)
 
 
-def iges_bilinear_patch(path, corners):
+def iges_bilinear_patch(path, corners, unit_flag=2, unit_name="MM"):
     """An IGES file (by hand: gmsh cannot write IGES) holding one untrimmed bilinear B-spline
-    surface (entity 128) through the four corners P00, P10, P01, P11."""
+    surface (entity 128) through the four corners P00, P10, P01, P11, in the unit of the global
+    section's unit flag (field 14: 2 = MM, 6 = M) and name (field 15). Hollerith strings (nH...)
+    must count their characters exactly: a wrong count shifts every later field, and
+    OpenCASCADE then reads the unit as the default, inches (the file once said 9Htest.igs)."""
     params = ["128", "1", "1", "1", "1", "0", "0", "1", "0", "0",
               "0", "0", "1", "1", "0", "0", "1", "1", "1", "1", "1", "1"]
     for p in corners:
@@ -62,7 +65,12 @@ def iges_bilinear_patch(path, corners):
         pd_lines.append(text[:64])
         text = text[64:]
     start = ["fibregen test patch"]
-    glob = ",,4Htest,9Htest.igs,8Hfibregen,3H1.0,32,38,6,308,15,4Htest,1.,2,2HMM,1,1.,13H20260101.0000,1E-06,10.,4Htest,4Htest,11,0,13H20260101.0000;"
+    def hollerith(text):
+        return "%dH%s" % (len(text), text)
+    glob = ",," + ",".join([hollerith("test"), hollerith(path), hollerith("fibregen"), hollerith("1.0"),
+                            "32,38,6,308,15", hollerith("test"), "1.", str(unit_flag), hollerith(unit_name),
+                            "1,1.", hollerith("20260101.0000"), "1E-06,10.", hollerith("test"), hollerith("test"),
+                            "11,0", hollerith("20260101.0000")]) + ";"
     glines = [""]  # break lines after a delimiter: a Hollerith string must not be split
     for field in glob.replace(",", ",\n").split("\n"):
         if len(glines[-1]) + len(field) > 72:
@@ -84,7 +92,8 @@ def iges_bilinear_patch(path, corners):
         f.write("\n".join(out) + "\n")
 
 
-iges_bilinear_patch("patch.igs", [(0, 0, 0), (2, 0, 0), (0, 1, 0), (2, 1, 0)])
+iges_bilinear_patch("patch.igs", [(0, 0, 0), (2, 0, 0), (0, 1, 0), (2, 1, 0)])  # 2 x 1 mm
+iges_bilinear_patch("patch_m.igs", [(0, 0, 0), (2, 0, 0), (0, 1, 0), (2, 1, 0)], 6, "M")  # 2 x 1 m
 
 # Two triangles of a unit square as ASCII STL: each triangle's vertices written out again.
 with open("square.stl", "w") as f:

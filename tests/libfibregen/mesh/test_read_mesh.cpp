@@ -7,9 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include <unistd.h>
 
@@ -45,6 +47,25 @@ void expect_leaflet_chord(const QuadMesh& m) {
   EXPECT_LT((m.nodes.col(m.points[0].nodes[0]) - Eigen::Vector3d(1e-3, 2e-3, -2e-3)).norm(), 1e-18);
 }
 
+std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+  // The pid keeps concurrent runs (two build folders) apart.
+  const auto p = std::filesystem::temp_directory_path() / ("fibregen_test_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+void expect_read_error(const std::filesystem::path& file, const std::string& needle, MeshImportOptions o = {}) {
+  std::vector<std::string> warnings;
+  try {
+    read_mesh(file, o, warnings);
+    ADD_FAILURE() << file << " was read; expected an error naming " << needle;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos) << e.what();
+  }
+  if (file.filename().string().rfind("fibregen_test_", 0) == 0) std::filesystem::remove(file);
+}
+
 TEST(ReadMesh, Msh22And41GiveTheSameMesh) {
   std::vector<std::string> warnings;
   const QuadMesh a = read_mesh(data / "leaflet_chord_22.msh", {1e-3, 0}, warnings);
@@ -71,6 +92,74 @@ TEST(ReadMesh, GeoIsMeshedIntoQuadsAtTheMeshSize) {
   EXPECT_TRUE(warnings.empty());  // all quads, no triangles
 }
 
+// A transfinite script computes its element counts from mesh_size while it is parsed, so the
+// config's mesh_size must reach it before: as Mesh.MeshSizeMax (which geometry/*.geo take as
+// their default) or as the ONELAB number Parameters/mesh_size.
+TEST(ReadMesh, GeoTransfiniteCountsFollowTheMeshSize) {
+  const auto onelab_only = write_temp("transfinite.geo",
+                                      "DefineConstant[ mesh_size = {1.0, Name \"Parameters/mesh_size\"} ];\n"
+                                      "n = Ceil(2 / mesh_size - 1e-9);\n"
+                                      "Point(1) = {0, 0, 0}; Point(2) = {2, 0, 0}; Point(3) = {2, 2, 0}; Point(4) = {0, 2, 0};\n"
+                                      "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};\n"
+                                      "Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};\n"
+                                      "Transfinite Curve{1, 2, 3, 4} = n + 1; Transfinite Surface{1}; Recombine Surface{1};\n"
+                                      "Physical Surface(\"square\") = {1};\n");
+  std::vector<std::string> warnings;
+  const MeshIndex n05 = read_mesh(onelab_only, {1e-3, 0.5}, warnings).num_quads();
+  const MeshIndex n025 = read_mesh(onelab_only, {1e-3, 0.25}, warnings).num_quads();
+  const MeshIndex script_default = read_mesh(onelab_only, {1e-3, 0}, warnings).num_quads();
+  std::filesystem::remove(onelab_only);
+  // geometry/membrane_square.geo: side 10 mm, n = ceil(10 / mesh_size) per side.
+  const auto membrane = std::filesystem::path(IB_SOURCE_DIR) / "geometry/membrane_square.geo";
+  const MeshIndex m2 = read_mesh(membrane, {1e-3, 2.0}, warnings).num_quads();
+  const MeshIndex m1 = read_mesh(membrane, {1e-3, 1.0}, warnings).num_quads();
+  std::printf("transfinite 2 x 2: %lld quads at mesh_size 0.5, %lld at 0.25, %lld unset; membrane_square.geo: "
+              "%lld at 2, %lld at 1\n", static_cast<long long>(n05), static_cast<long long>(n025),
+              static_cast<long long>(script_default), static_cast<long long>(m2), static_cast<long long>(m1));
+  EXPECT_EQ(n05, 4 * 4);
+  EXPECT_EQ(n025, 8 * 8);
+  EXPECT_EQ(script_default, 2 * 2);  // no mesh_size: the script's default 1.0
+  EXPECT_EQ(m2, 5 * 5);
+  EXPECT_EQ(m1, 10 * 10);
+  EXPECT_TRUE(warnings.empty());
+}
+
+// geometry/ellipsoid.geo chooses its own quad recipe (simple recombination + subdivision:
+// Blossom refuses periodic OCC faces). fibregen's defaults used to override it after parsing,
+// and gmsh's error then ended the process (std::terminate).
+TEST(ReadMesh, EllipsoidGeoMeshesWithItsOwnRecipe) {
+  std::vector<std::string> warnings;
+  const QuadMesh m = read_mesh(std::filesystem::path(IB_SOURCE_DIR) / "geometry/ellipsoid.geo", {1e-3, 1.0}, warnings);
+  double worst = 0;  // |(x/a)^2 + (y/b)^2 + (z/c)^2 - 1| over the nodes
+  for (MeshIndex k = 0; k < m.num_nodes(); ++k) {
+    const Eigen::Vector3d p = m.nodes.col(k).cwiseQuotient(Eigen::Vector3d(7.5e-3, 5e-3, 5e-3));
+    worst = std::max(worst, std::abs(p.squaredNorm() - 1));
+  }
+  // Prolate spheroid a = 7.5, b = c = 5 mm: A = 2 pi b^2 (1 + a / (b e) asin e), e^2 = 1 - b^2 / a^2.
+  const double a = 7.5e-3, b = 5e-3, e = std::sqrt(1 - b * b / (a * a));
+  const double exact = 2 * std::numbers::pi * b * b * (1 + a / (b * e) * std::asin(e));
+  const double area_error = total_area(m) / exact - 1;
+  std::printf("ellipsoid.geo at mesh_size 1: %lld quads, nodes off the surface by %.2g, area error %.3g\n",
+              static_cast<long long>(m.num_quads()), worst, area_error);
+  EXPECT_EQ(m.surface_names, std::vector<std::string>{"ellipsoid"});
+  EXPECT_GT(m.num_quads(), 300);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(std::abs(area_error), 0.01);  // flat quads on a curved surface: a little less
+  EXPECT_TRUE(warnings.empty());          // all quads
+}
+
+// gmsh failures of every kind become an InputError naming the file: a syntax error, a meshing
+// error that gmsh 4.8 raised inside its parallel loop (std::terminate before), a bad CAD file.
+TEST(ReadMesh, GmshFailuresAreInputErrors) {
+  expect_read_error(write_temp("syntax.geo", "Point(1) = {0, 0, 0};\nthis is not geo;\n"), "syntax error", {1e-3, 0.5});
+  expect_read_error(write_temp("blossom_sphere.geo", "SetFactory(\"OpenCASCADE\");\nSphere(1) = {0, 0, 0, 1};\n"
+                                                     "Mesh.RecombinationAlgorithm = 3;\n"),
+                    "Full-quad recombination not ready yet for periodic surfaces", {1e-3, 0.5});
+  expect_read_error(write_temp("garbage.step", "ISO-10303-21;\nnot a step file\n"), "gmsh could not import it",
+                    {1e-3, 0.5});
+  expect_read_error(write_temp("garbage.igs", "not an iges file\n"), "gmsh", {1e-3, 0.5});
+}
+
 TEST(ReadMesh, StepIsImportedAndMeshed) {
   std::vector<std::string> warnings;
   const QuadMesh m = read_mesh(data / "rectangle.step", {1e-3, 0.5}, warnings);
@@ -79,20 +168,42 @@ TEST(ReadMesh, StepIsImportedAndMeshed) {
   EXPECT_EQ(m.surface_names, std::vector<std::string>{""});  // no physical groups: one unnamed surface
 }
 
+Eigen::Vector3d extent(const QuadMesh& m) { return m.nodes.rowwise().maxCoeff() - m.nodes.rowwise().minCoeff(); }
+
 TEST(ReadMesh, IgesIsImportedAndMeshed) {
-  // patch.igs: one bilinear B-spline patch with control points spanning 2 x 1 file units.
-  // OpenCASCADE 7.6 (through gmsh 4.8) returns it scaled by 25.4, as if in inches, whatever the
-  // file's unit flag says (tried MM, IN and M: same result), so the test checks the shape
-  // (2:1, flat, all quads) and reports the scale rather than assuming one.
+  // patch.igs: one bilinear B-spline patch, 2 x 1 in its unit, millimetres (unit flag 2).
   std::vector<std::string> warnings;
-  const QuadMesh m = read_mesh(data / "patch.igs", {1.0, 5.0}, warnings);
-  const Eigen::Vector3d extent = m.nodes.rowwise().maxCoeff() - m.nodes.rowwise().minCoeff();
-  std::printf(".igs: %lld quads, extent %.6g x %.6g x %.3g (file units 2 x 1)\n", static_cast<long long>(m.num_quads()),
-              extent.x(), extent.y(), extent.z());
+  const QuadMesh m = read_mesh(data / "patch.igs", {1e-3, 0.5}, warnings);
+  std::printf(".igs: %lld quads, extent %.6g x %.6g x %.3g m (file: 2 x 1 mm)\n", static_cast<long long>(m.num_quads()),
+              extent(m).x(), extent(m).y(), extent(m).z());
   EXPECT_GT(m.num_quads(), 0);
-  EXPECT_NEAR(extent.x() / extent.y(), 2.0, 1e-9);
-  EXPECT_NEAR(extent.z(), 0.0, 1e-12);
-  EXPECT_NEAR(total_area(m), extent.x() * extent.y(), 1e-9 * extent.x() * extent.y());
+  EXPECT_NEAR(extent(m).x(), 2e-3, 1e-15);
+  EXPECT_NEAR(extent(m).y(), 1e-3, 1e-15);
+  EXPECT_NEAR(extent(m).z(), 0.0, 1e-15);
+  EXPECT_NEAR(total_area(m), 2e-6, 1e-15);
+}
+
+// CAD files carry their unit, and OpenCASCADE converts from it: the size in metres is the
+// file's, whatever the config's unit, which sets the unit of mesh_size (the same mesh here).
+TEST(ReadMesh, CadSizeFollowsTheFileUnitAndMeshSizeTheConfigUnit) {
+  std::vector<std::string> warnings;
+  const QuadMesh mm = read_mesh(data / "patch.igs", {1e-3, 0.25}, warnings);      // config: mm, 0.25 mm
+  const QuadMesh m = read_mesh(data / "patch.igs", {1.0, 0.25e-3}, warnings);     // config: m, 0.25 mm
+  const QuadMesh metres = read_mesh(data / "patch_m.igs", {1.0, 0.25}, warnings);  // unit flag M: 2 x 1 m
+  const QuadMesh step = read_mesh(data / "rectangle.step", {1.0, 0.5e-3}, warnings);  // STEP in mm, config m
+  std::printf("patch.igs: %lld quads (unit mm) and %lld (unit m); patch_m.igs: extent %.6g x %.6g m, %lld quads; "
+              "rectangle.step (unit m): extent %.6g x %.6g m\n",
+              static_cast<long long>(mm.num_quads()), static_cast<long long>(m.num_quads()), extent(metres).x(),
+              extent(metres).y(), static_cast<long long>(metres.num_quads()), extent(step).x(), extent(step).y());
+  EXPECT_NEAR(extent(m).x(), 2e-3, 1e-15);
+  EXPECT_NEAR(extent(m).y(), 1e-3, 1e-15);
+  EXPECT_EQ(m.num_quads(), mm.num_quads());
+  EXPECT_GT(mm.num_quads(), 8);  // 2 x 1 mm at 0.25 mm: more than the 0.5 mm mesh's 8
+  EXPECT_NEAR(extent(metres).x(), 2.0, 1e-12);
+  EXPECT_NEAR(extent(metres).y(), 1.0, 1e-12);
+  EXPECT_EQ(metres.num_quads(), mm.num_quads());  // 2 x 1 m at 0.25 m: the same mesh, scaled
+  EXPECT_NEAR(extent(step).x(), 2e-3, 1e-15);
+  EXPECT_NEAR(extent(step).y(), 1e-3, 1e-15);
 }
 
 TEST(ReadMesh, StlTrianglesAreSplitWithAWarning) {
@@ -153,25 +264,6 @@ TEST(ReadMesh, OwnMshReaderMatchesGmsh) {
   for (const char* f : {"leaflet_chord_22.msh", "leaflet_chord_41.msh", "rectangle_quads_41.msh",
                         "rectangle_quads_22.msh", "rectangle_triangles_22.msh", "rectangle_parametric_41.msh"})
     expect_same_as_gmsh(data / f);
-}
-
-std::filesystem::path write_temp(const std::string& name, const std::string& text) {
-  // The pid keeps concurrent runs (two build folders) apart.
-  const auto p = std::filesystem::temp_directory_path() / ("fibregen_test_" + std::to_string(::getpid()) + "_" + name);
-  std::ofstream(p) << text;
-  return p;
-}
-
-void expect_read_error(const std::filesystem::path& file, const std::string& needle, MeshImportOptions o = {}) {
-  std::vector<std::string> warnings;
-  try {
-    read_mesh(file, o, warnings);
-    ADD_FAILURE() << file << " was read; expected an error naming " << needle;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos) << e.what();
-  }
-  if (file.filename().string().rfind("fibregen_test_", 0) == 0) std::filesystem::remove(file);
 }
 
 TEST(ReadMesh, ErrorsNameTheFileAndTheProblem) {

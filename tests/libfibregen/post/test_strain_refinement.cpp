@@ -32,9 +32,15 @@ struct Row {
   Index where = -1;
 };
 
-Row solve(int n) {
+// jitter: interior nodes moved by up to this fraction of the spacing (an irregular net).
+Row solve(int n, double jitter) {
   const double h = side / n;
-  Network net = testing::grid_network(n, n, [h](int i, int j) { return Eigen::Vector3d(i * h, j * h, 0); });
+  Network net = testing::grid_network(n, n, [h, n, jitter](int i, int j) {
+    const bool interior = i > 0 && j > 0 && i < n && j < n;
+    const double a = interior ? jitter : 0.0;
+    return Eigen::Vector3d((i + a * std::sin(12.9898 * i + 78.233 * j)) * h,
+                           (j + a * std::cos(39.3468 * i + 11.135 * j)) * h, 0);
+  });
   // Clamp: every point on the boundary (edge midpoints of boundary edges) tethered in place.
   for (Index p = 0; p < net.num_points(); ++p) {
     const Eigen::Vector3d x = net.points.col(p);
@@ -80,12 +86,12 @@ Row solve(int n) {
   return row;
 }
 
-TEST(StrainRefinement, ClampedSquareMembrane) {
+void study(double jitter) {
   std::vector<Row> rows;
-  std::printf("\n| n x n | converged | centre deflection [mm] | max principal Green E1 | "
+  std::printf("\njitter %.2f h\n| n x n | converged | centre deflection [mm] | max principal Green E1 | "
               "max principal eng. strain | max fibre strain (whole fibre) | max segment strain | "
               "fibre strain where E1 is max | centre element: E1 | centre element: fibre strain |\n"
-              "|---|---|---|---|---|---|---|---|---|---|\n");
+              "|---|---|---|---|---|---|---|---|---|---|\n", jitter);
   // IBPOST_REFINEMENT_SIZES="8,16,32,64" picks the nets (default 8, 16, 32).
   std::vector<int> sizes = {8, 16, 32};
   if (const char* env = std::getenv("IBPOST_REFINEMENT_SIZES")) {
@@ -97,16 +103,16 @@ TEST(StrainRefinement, ClampedSquareMembrane) {
     }
   }
   for (int n : sizes) {
-    const Row r = rows.emplace_back(solve(n));
+    const Row r = rows.emplace_back(solve(n, jitter));
     std::printf("| %d x %d | %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.5f | %.5f |\n", r.n, r.n,
                 r.converged ? "yes" : "NO", r.deflection * 1e3, r.principal_green, r.principal_eng,
                 r.fibre, r.segment, r.fibre_at_principal, r.centre_principal, r.centre_fibre);
     std::fflush(stdout);
   }
   for (const Row& r : rows) EXPECT_TRUE(r.converged) << r.n;
-  // Pointwise quantities converge: successive changes of the deflection and of the centre's
-  // fibre strain shrink. (The maxima sit at the clamped edge and move with the element
-  // centres; the table shows how much they settle.)
+  // Pointwise quantities converge: successive changes of the deflection shrink (and on the
+  // regular net those of the centre's fibre strain). The maxima sit at the clamped edge and
+  // move with the element centres; the table shows how much they settle.
   ASSERT_GE(rows.size(), 3u);
   const auto m = rows.size();
   auto change = [&](auto get, std::size_t i) { return std::abs(get(rows[i]) - get(rows[i - 1])); };
@@ -119,8 +125,13 @@ TEST(StrainRefinement, ClampedSquareMembrane) {
               change([](const Row& r) { return r.principal_green; }, m - 2),
               change([](const Row& r) { return r.principal_green; }, m - 1));
   EXPECT_LT(change(deflection, m - 1), change(deflection, m - 2));
-  EXPECT_LT(change(centre, m - 1), change(centre, m - 2));
+  if (jitter == 0) {
+    EXPECT_LT(change(centre, m - 1), change(centre, m - 2));
+  }
 }
+
+TEST(StrainRefinement, ClampedSquareMembraneRegularNet) { study(0.0); }
+TEST(StrainRefinement, ClampedSquareMembraneIrregularNet) { study(0.2); }
 
 }  // namespace
 }  // namespace fg

@@ -136,6 +136,34 @@ TEST_F(SceneTest, StaticSceneNeedsNoFluid) {
   EXPECT_EQ(s.loads[0].distribution, ib::PressureSplit::even);
 }
 
+TEST_F(SceneTest, StaticIbOptions) {
+  auto j = example();
+  j["mode"] = "static-ib";
+  auto s = parse(j);
+  EXPECT_EQ(s.mode, ib::RunMode::static_ib);
+  EXPECT_TRUE(s.needs_fluid());
+  EXPECT_EQ(s.static_ib.velocity_tolerance, 1e-5);
+  EXPECT_EQ(s.static_ib.displacement_tolerance, 1e-7);
+  j["static_ib"] = {{"velocity_tolerance", 2e-4}, {"displacement_tolerance", 3e-8}};
+  s = parse(j);
+  EXPECT_EQ(s.static_ib.velocity_tolerance, 2e-4);
+  EXPECT_EQ(s.static_ib.displacement_tolerance, 3e-8);
+  const json echoed = ib::scene_to_json(s);
+  EXPECT_EQ(echoed.at("static_ib").at("displacement_tolerance").get<double>(), 3e-8);
+
+  j["static_ib"]["max_time"] = 1.0;  // the time limit is time.end
+  expect_error(j, "static_ib.max_time", "unknown key");
+  j["static_ib"].erase("max_time");
+  j["static_ib"]["velocity_tolerance"] = -1.0;
+  expect_error(j, "static_ib.velocity_tolerance");
+  j["static_ib"]["velocity_tolerance"] = 1e-5;
+  j.erase("fluid");
+  expect_error(j, "fluid", "missing");
+  j = example();
+  j["static_ib"] = {{"velocity_tolerance", 1e-5}};
+  expect_error(j, "static_ib", "\"dynamic\"");
+}
+
 TEST_F(SceneTest, UnknownKeysAreErrors) {
   auto j = example();
   j["fluid"]["visocsity"] = 1e-3;
