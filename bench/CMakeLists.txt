@@ -1,4 +1,4 @@
-# Google Benchmark programs; bench/run_benchmarks.sh runs the whole-case benchmarks.
+# Google Benchmark programs (figures and the commands that made them: docs/benchmarks.md).
 add_executable(bench_network_io bench_network_io.cpp)
 target_link_libraries(bench_network_io PRIVATE fg::network benchmark::benchmark ib_warnings)
 

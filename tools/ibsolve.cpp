@@ -41,7 +41,8 @@ std::string default_wisdom_path() {
 
 int main(int argc, char** argv) {
   CLI::App app{"ibsolve: elastic fibre networks in a viscous incompressible fluid on a periodic "
-               "grid (immersed boundary method), or their static equilibrium (mode \"static\")"};
+               "grid (immersed boundary method), or their static equilibrium (mode \"static\": the "
+               "structure alone; mode \"static-ib\": in fluid at rest, run until it settles)"};
   app.set_version_flag("--version", fmt::format("ibsolve {} ({})", ibvalve::version, ibvalve::git_revision));
   app.failure_message(CLI::FailureMessage::help);
 

@@ -168,7 +168,7 @@ struct SettleCheck {
   // |dX| over the output interval), both under the final loads.
   bool check(const IbState& s, double speed) {
     max_speed = speed;
-    max_dx = have_ref && s.X.cols() > 0 ? (s.X - X_ref).colwise().norm().maxCoeff() : HUGE_VAL;
+    max_dx = !have_ref ? HUGE_VAL : s.X.cols() > 0 ? (s.X - X_ref).colwise().norm().maxCoeff() : 0.0;
     X_ref = s.X;
     have_ref = true;
     settled = s.t >= load_time * (1.0 - 1e-12) && max_speed < tol.velocity_tolerance &&

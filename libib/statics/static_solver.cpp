@@ -164,6 +164,12 @@ NewtonOutcome newton(const System& sys, Eigen::Matrix3Xd& X, double tol, int max
   out.residual = G.norm();
   Eigen::SparseMatrix<double> K, A, D;
   Eigen::VectorXd dx;
+  // Stagnation: damped steps that crawl (a mechanism the shift cannot get past: ||G|| down by
+  // less than 10 % over `stall_window` damped iterations) end the attempt early, for the
+  // fallbacks to take over.
+  constexpr int stall_window = 8;
+  int damped = 0;
+  double r_window = out.residual;
   for (out.iterations = 0;; ++out.iterations) {
     if (!std::isfinite(out.residual)) return out;
     if (out.residual <= tol) {
@@ -196,6 +202,10 @@ NewtonOutcome newton(const System& sys, Eigen::Matrix3Xd& X, double tol, int max
         }
       }
       if (accepted) {
+        if (lambda > 0.0 && ++damped % stall_window == 0) {
+          if (out.residual > 0.9 * r_window) return out;
+          r_window = out.residual;
+        }
         lambda = lambda * 0.1 < lambda_zero ? 0.0 : lambda * 0.1;
       } else {
         lambda = lambda > 0.0 ? 10.0 * lambda : lambda_first;

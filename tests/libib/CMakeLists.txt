@@ -27,6 +27,7 @@ ib_add_test(NAME test_static_refinement SOURCES statics/test_static_refinement.c
 
 # ---- scene, output, driver (ib::run; issue 4) ----
 ib_add_test(NAME test_scene SOURCES scene/test_scene.cpp LIBS ib::run)
+ib_add_test(NAME test_scene_static SOURCES scene/test_scene_static.cpp LIBS ib::run)
 ib_add_test(NAME test_checkpoint_io SOURCES output/test_checkpoint_io.cpp LIBS ib::run)
 ib_add_test(NAME test_results_folder SOURCES output/test_results_folder.cpp LIBS ib::run)
 ib_add_test(NAME test_vti_writer SOURCES output/test_vti_writer.cpp LIBS ib::run VTK::IOXML)

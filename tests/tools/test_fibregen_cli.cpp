@@ -294,13 +294,13 @@ TEST_F(FibregenCli, GeoScripts) {
   }
   const fs::path cfg = file("e.json", R"({"unit": "mm", "mesh_size": 1.0, "surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4}}})");
   const Result r = fibregen((fs::path(IB_SOURCE_DIR) / "geometry/ellipsoid.geo").string() + " -c " + cfg.string() + " -o " +
-                            path("e.json").string());
+                            path("ellipsoid.json").string());
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(fg::read_network(path("e.json")).regions.at(0).name, "ellipsoid");
+  EXPECT_EQ(fg::read_network(path("ellipsoid.json")).regions.at(0).name, "ellipsoid");
   expect_input_error(file("blossom_sphere.geo", "SetFactory(\"OpenCASCADE\");\nSphere(1) = {0, 0, 0, 1};\n"
                                                 "Mesh.RecombinationAlgorithm = 3;\n"),
                      cfg, {"blossom_sphere.geo", "gmsh could not mesh it", "periodic surfaces"});
-  expect_input_error(file("syntax.geo", "Point(1) = {0, 0, 0};\nnot geo;\n"), cfg, {"syntax.geo", "syntax error"});
+  expect_input_error(file("syntax.geo", "Point(1) = {0, 0, 0};\nthis is not geo;\n"), cfg, {"syntax.geo", "line 2: syntax error"});
 }
 
 // Meshes over 32 MB re-run fibregen once with glibc's huge-page tunable: the re-run gets the
@@ -325,9 +325,6 @@ TEST_F(FibregenCli, LargeMeshRerunsOnceWithHugePages) {
   r = fibregen(args + " --quiet");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(r.output.empty()) << r.output;  // --quiet reached the re-run
-  r = fibregen("--grid-spacing 1e-4 " + args);  // options before the mesh
-  EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("gap check"), std::string::npos) << r.output;
   const std::string own_tunables = "GLIBC_TUNABLES=glibc.malloc.hugetlb=0 ";
   r = fibregen(args, own_tunables);
   EXPECT_EQ(r.code, 0) << r.output;

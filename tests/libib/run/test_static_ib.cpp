@@ -154,6 +154,32 @@ TEST(StaticIb, ClampedSquareAgreesWithStatic) {
   EXPECT_GT(r.residual, 0.0);
 }
 
+// A run that is not at rest by time.end fails, says so, and keeps its last frame.
+TEST(StaticIb, NotAtRestByTheEndFails) {
+  const Config c;
+  const auto dir = ib::test::fresh_test_dir("static_ib_short");
+  using namespace ib::test;
+  QuadNet q = build_quad_net(square_grid(side, side, 5, 5), E, thickness);
+  clamp_boundary(q, tether_factor * q.net.segments.front().stiffness);
+  fg::write_network(dir / "membrane.json", q.net);
+  json s = {{"mode", "static-ib"},
+            {"structures", json::array({{{"network", "membrane.json"}, {"translate", {0.005, 0.005, 0.01}}}})},
+            {"loads", json::array({{{"type", "pressure"}, {"region", "membrane"}, {"value", pressure}, {"ramp", c.ramp}}})},
+            {"fluid", {{"viscosity", viscosity}, {"box", {box, box, box}}, {"grid", {16, 16, 16}}, {"convection", false}}},
+            {"time", {{"dt", c.dt}, {"end", 2 * c.ramp}, {"output_every", c.output_every}}}};
+  std::ofstream(dir / "scene.json") << s.dump(2) << '\n';
+  const auto r = run(dir / "scene.json", dir / "results");
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.failure.find("not at rest by time.end"), std::string::npos) << r.failure;
+  EXPECT_GT(r.max_speed, 1e-5);  // the default velocity tolerance
+  std::ifstream in(dir / "results" / "run.json");
+  const json rj = json::parse(in);
+  EXPECT_EQ(rj.at("status"), "failed");
+  EXPECT_FALSE(rj.at("static_ib").at("converged").get<bool>());
+  EXPECT_EQ(fg::list_frames(dir / "results").back().step, r.steps);
+  EXPECT_TRUE(fs::exists(dir / "results" / "checkpoint.bin"));
+}
+
 #else
 TEST(StaticIbSlow, DifferenceShrinksWithTheGrid) {
   print_header();

@@ -37,16 +37,12 @@ ib::test::MembraneCase flap(int n, ib::PressureSplit split) {
   return c;
 }
 
-TEST(StaticLoadPath, FreeEdgedLeafletFromZeroLoadCentre) {
-  ib::test::MembraneCase c = flap(8, ib::PressureSplit::centre);
-  const ib::test::Solved s = ib::test::solve(c);
-  ib::test::print_log(s.r);
-  std::printf("centre split: load %.1f %%, w %.4f mm\n", 100 * s.r.load_factor, s.w * 1e3);
-  ASSERT_TRUE(s.r.converged);
-}
-
+// The pressure on the centre points only: in Eq. 6's net each midpoint of a free edge hangs
+// on one spring (to its element's centre), so it has no stiffness across that spring, and
+// with the even split its share p A / 5 across it has no equilibrium without the fluid (the
+// solver stalls at 0 %). The static examples use "distribution": "centre" for this reason.
 TEST(StaticLoadPath, FreeEdgedLeafletFromZeroLoad) {
-  ib::test::MembraneCase c = flap(8, ib::PressureSplit::even);
+  ib::test::MembraneCase c = flap(8, ib::PressureSplit::centre);
   const ib::test::Solved s = ib::test::solve(c);
   ib::test::print_log(s.r);
   const double dmax = (s.r.X - c.q.net.points).colwise().norm().maxCoeff();
