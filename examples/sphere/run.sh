@@ -6,34 +6,16 @@
 #   examples/sphere/run.sh            MESH_SIZE=1.0 (element size in mm)
 #
 # Tools are taken from $IB_TOOLS, else from PATH, else from build/tools or build-*/tools of
-# this checkout. Everything lands in examples/sphere/out/ (git-ignored).
+# this checkout (examples/pipeline.sh). Everything lands in examples/sphere/out/ (git-ignored).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-root=$(cd "$here/../.." && pwd)
-out="$here/out"
-mkdir -p "$out"
+example=sphere
+source "$here/../pipeline.sh"
 mesh_size=${MESH_SIZE:-1.0}
-
-find_tool() {  # prints the path of tool $1, or nothing
-  local t=$1 d
-  if [[ -n "${IB_TOOLS:-}" && -x "$IB_TOOLS/$t" ]]; then echo "$IB_TOOLS/$t"; return; fi
-  if command -v "$t" >/dev/null 2>&1; then command -v "$t"; return; fi
-  for d in "$root/build" "$root"/build-*; do
-    if [[ -x "$d/tools/$t" ]]; then echo "$d/tools/$t"; return; fi
-  done
-}
-say() { echo "== sphere: $*"; }
-GMSH=$(command -v gmsh || true)
-FIBREGEN=$(find_tool fibregen)
-IBSOLVE=$(find_tool ibsolve)
-IBPOST=$(find_tool ibpost)
-[[ -n "$GMSH" ]] || { echo "run.sh: gmsh not found (apt-get install gmsh)" >&2; exit 1; }
 [[ -n "$FIBREGEN" ]] || { echo "run.sh: fibregen not built" >&2; exit 1; }
 [[ -n "$IBSOLVE" ]] || { echo "run.sh: ibsolve not built" >&2; exit 1; }
 
-"$GMSH" -2 "$root/geometry/sphere.geo" -setnumber radius 8 -setnumber mesh_size "$mesh_size" \
-  -format msh41 -o "$out/sphere.msh" >/dev/null
-say "meshed geometry/sphere.geo (R = 8 mm, mesh_size $mesh_size mm) -> out/sphere.msh"
+mesh sphere.geo "$out/sphere.msh" radius 8 mesh_size "$mesh_size"
 "$FIBREGEN" "$out/sphere.msh" --config "$here/fibregen_sphere.json" --output "$out/sphere.json" \
   --grid-spacing 1.25e-3 --quiet
 python3 "$here/prestress.py" "$out/sphere.json" "$out/sphere_prestressed.json" --factor 0.9

@@ -1,0 +1,58 @@
+# Shared by examples/aortic/run.sh and examples/mitral/run.sh (source it after setting
+# `here`, `example` and the variables below): the quick, static and dynamic cases of a valve.
+#   valve_geo, housing_geo     geometry/*.geo of the valve and its housing
+#   static_spacing             grid spacing h [m] of the static/quick box (fibregen's gap check)
+# shellcheck source=pipeline.sh
+source "$(dirname "${BASH_SOURCE[0]}")/pipeline.sh"
+
+static_network() {
+  # gap 1.5 mm > 2 h at the static box's spacing
+  [[ -s "$out/valve_static.json" ]] && return 0
+  mesh "$valve_geo" "$out/valve_static.msh" mesh_size 0.5 gap 1.5
+  network "$out/valve_static.msh" fibregen_valve.json "$out/valve_static.json" \
+    --grid-spacing "$static_spacing"
+}
+
+static_case() {  # 16 kPa closing pressure, structure only (Section 2.5.1)
+  rm -f "$out/valve_static.json"
+  static_network || return 0
+  solve_and_post scene_static.json static "$out/valve_static.json"
+}
+
+quick_case() {  # the static valve network, briefly in fluid: exercises every stage
+  static_network || return 0
+  solve_and_post scene_quick.json quick "$out/valve_static.json"
+}
+
+dynamic_meshes() {
+  [[ -s "$out/tube.json" ]] && return 0
+  # gap 2.5 mm > 2 h at h = 80 mm / 72 (the dynamic grid, README)
+  mesh "$valve_geo" "$out/valve_dynamic.msh" mesh_size 0.8 gap 2.5
+  mesh "$housing_geo" "$out/housing.msh" mesh_size 0.55 gap 2.5
+  # 160 mm box, periodic along z: one mesh row short, so the two end rings do not coincide
+  mesh tube.geo "$out/tube.msh" mesh_size 1.1 length 158.9
+  network "$out/valve_dynamic.msh" fibregen_valve.json "$out/valve_dynamic.json" \
+    --grid-spacing 1.1111e-3 || return 1
+  network "$out/housing.msh" fibregen_housing.json "$out/housing.json" || return 1
+  network "$out/tube.msh" fibregen_tube.json "$out/tube.json" || return 1
+}
+
+dynamic_case() {  # dynamic_case flowN: one cycle of that flow setting in the tube
+  dynamic_meshes || return 0
+  solve_and_post "scene_$1.json" "$1" "$out/valve_dynamic.json"
+}
+
+run_valve_cases() {  # run_valve_cases [CASE ...] (default: quick)
+  local cases=("$@") c f
+  ((${#cases[@]})) || cases=(quick)
+  for c in "${cases[@]}"; do
+    case $c in
+      quick) quick_case ;;
+      static) static_case ;;
+      flow1|flow2|flow3|flow4) dynamic_case "$c" ;;
+      dynamic) for f in flow1 flow2 flow3 flow4; do dynamic_case "$f"; done ;;
+      *) echo "usage: $0 [quick|static|flow1|flow2|flow3|flow4|dynamic ...]" >&2; exit 2 ;;
+    esac
+  done
+  say "results in ${out}"
+}
