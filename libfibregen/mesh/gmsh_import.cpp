@@ -10,6 +10,9 @@
 // - Mesh.Algorithm = 8 segfaults: quads come from Frontal-Delaunay (6) with Blossom full-quad
 //   recombination (3). For a .geo these are defaults set before the script runs, so a
 //   script's own meshing options win (ellipsoid.geo: simple recombination + subdivision).
+// - A script that still asks for algorithm 8 (or another input that crashes gmsh) must not take
+//   fibregen down with it: .geo and CAD files are meshed in a forked child process, and a
+//   child killed by a signal becomes an InputError (import_in_child, at the end).
 // - A .geo computes its transfinite counts from `mesh_size` while it is parsed, so the config's
 //   mesh_size goes in before gmsh::open, as Mesh.MeshSizeMin/Max and as the ONELAB number
 //   Parameters/mesh_size (geometry/README.md: scripts default mesh_size to Mesh.MeshSizeMax).
@@ -29,13 +32,22 @@
 #include <gmsh.h>
 
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <set>
+#include <stdexcept>
+#include <system_error>
 #include <unordered_map>
 
 namespace fg {
@@ -54,7 +66,9 @@ void check_gmsh(const char* step) {
 // for the session (fibregen logs to stderr).
 class GmshSession {
  public:
-  GmshSession() {
+  // errors_to_stderr: gmsh also prints its errors to stderr (the meshing child's, which its
+  // parent reads after a crash, when getLastError is gone with the process).
+  explicit GmshSession(bool errors_to_stderr) {
     std::fflush(stdout);
     saved_stdout_ = ::dup(STDOUT_FILENO);
     const int null = ::open("/dev/null", O_WRONLY);
@@ -66,6 +80,10 @@ class GmshSession {
       gmsh::option::setNumber("General.Terminal", 0);
       gmsh::option::setNumber("General.Verbosity", 0);
       gmsh::option::setNumber("General.AbortOnError", 0);  // log and return, never throw (see top)
+      if (errors_to_stderr) {
+        gmsh::option::setNumber("General.Terminal", 1);
+        gmsh::option::setNumber("General.Verbosity", 1);  // errors only
+      }
       // Nothing of an earlier session reaches this one: gmsh keeps its last error across
       // finalize/initialize (gmsh::clear resets it), and ONELAB its parameters.
       gmsh::clear();
@@ -295,10 +313,9 @@ QuadMesh extract_mesh(const MeshImportOptions& options, std::vector<std::string>
   return mesh;
 }
 
-}  // namespace
-
-QuadMesh read_gmsh_mesh(const std::filesystem::path& file, MeshKind kind, const MeshImportOptions& options,
-                        std::vector<std::string>& warnings) {
+// The whole import in this process: open or mesh with gmsh, and copy the mesh out.
+QuadMesh import_here(const std::filesystem::path& file, MeshKind kind, const MeshImportOptions& options,
+                     std::vector<std::string>& warnings, bool errors_to_stderr) {
   MeshImportOptions gmsh_units = options;  // what gmsh's coordinates are in; mesh_size in them
   if (kind == MeshKind::cad) {
     constexpr double metres_per_occ_unit = 1e-3;  // OpenCASCADE works in mm (see top)
@@ -307,7 +324,7 @@ QuadMesh read_gmsh_mesh(const std::filesystem::path& file, MeshKind kind, const 
   }
   // Every failure leaves here as an InputError naming the file, whatever gmsh throws.
   try {
-    GmshSession session;
+    GmshSession session(errors_to_stderr);
     load_model(file, kind, gmsh_units.mesh_size);
     return extract_mesh(gmsh_units, warnings);
   } catch (const InputError& e) {
@@ -319,6 +336,312 @@ QuadMesh read_gmsh_mesh(const std::filesystem::path& file, MeshKind kind, const 
   } catch (...) {
     throw InputError(fmt::format("{}: gmsh failed (an exception of unknown type)", file.string()));
   }
+}
+
+// ---- Meshing in a child process ----------------------------------------------------------
+// gmsh 4.8.4 segfaults inside its own meshing code on some inputs (Mesh.Algorithm = 8, full-quad
+// recombination of some surfaces; TOOLCHAIN.md), which no try/catch survives. So .geo and CAD
+// files are meshed by a forked child running import_here; it sends the finished QuadMesh (or
+// its InputError's message) and the warnings back through a pipe, as raw arrays: the parent
+// gets exactly the arrays the in-process import made (node order, groups, quad orientation),
+// with nothing written to disk. The child's stderr goes to an unlinked temporary file, so that
+// after a crash the parent can still quote gmsh's last error.
+
+constexpr char mesh_tag = 'M', error_tag = 'E';
+
+void put(std::string& out, const void* data, std::size_t bytes) { out.append(static_cast<const char*>(data), bytes); }
+void put_count(std::string& out, std::size_t n) {
+  const std::uint64_t v = n;
+  put(out, &v, sizeof v);
+}
+void put_string(std::string& out, const std::string& s) {
+  put_count(out, s.size());
+  put(out, s.data(), s.size());
+}
+template <class T>
+void put_vector(std::string& out, const std::vector<T>& v) {
+  put_count(out, v.size());
+  put(out, v.data(), v.size() * sizeof(T));
+}
+
+// The child's answer: the tag, the mesh (or the error message), then the warnings.
+std::string pack(const QuadMesh* mesh, const std::string& error, const std::vector<std::string>& warnings) {
+  std::string out(1, mesh != nullptr ? mesh_tag : error_tag);
+  if (mesh != nullptr) {
+    put_count(out, static_cast<std::size_t>(mesh->nodes.cols()));
+    put(out, mesh->nodes.data(), static_cast<std::size_t>(mesh->nodes.size()) * sizeof(double));
+    put_count(out, static_cast<std::size_t>(mesh->quads.cols()));
+    put(out, mesh->quads.data(), static_cast<std::size_t>(mesh->quads.size()) * sizeof(MeshIndex));
+    put_vector(out, mesh->quad_surface);
+    put_count(out, mesh->surface_names.size());
+    for (const auto& name : mesh->surface_names) put_string(out, name);
+    put_count(out, mesh->curves.size());
+    for (const auto& c : mesh->curves) {
+      put_string(out, c.name);
+      put_vector(out, c.lines);
+    }
+    put_count(out, mesh->points.size());
+    for (const auto& p : mesh->points) {
+      put_string(out, p.name);
+      put_vector(out, p.nodes);
+    }
+  } else {
+    put_string(out, error);
+  }
+  put_count(out, warnings.size());
+  for (const auto& w : warnings) put_string(out, w);
+  return out;
+}
+
+// Reads pack()'s bytes back; a short answer (a child that died while writing) throws.
+class Unpacker {
+ public:
+  explicit Unpacker(const std::string& in) : in_(in) {}
+  void get(void* data, std::size_t bytes) {
+    if (bytes > in_.size() - pos_) throw std::runtime_error("the answer was cut short");
+    std::copy_n(in_.data() + pos_, bytes, static_cast<char*>(data));
+    pos_ += bytes;
+  }
+  // A count of items of `item_bytes` each, checked against what is left before anything is allocated.
+  std::size_t count(std::size_t item_bytes) {
+    std::uint64_t n = 0;
+    get(&n, sizeof n);
+    if (item_bytes > 0 && n > (in_.size() - pos_) / item_bytes) throw std::runtime_error("the answer was cut short");
+    return static_cast<std::size_t>(n);
+  }
+  std::string string() {
+    std::string s(count(1), '\0');
+    get(s.data(), s.size());
+    return s;
+  }
+  template <class T>
+  std::vector<T> vector() {
+    std::vector<T> v(count(sizeof(T)));
+    get(v.data(), v.size() * sizeof(T));
+    return v;
+  }
+  std::vector<std::string> strings() {
+    std::vector<std::string> v(count(sizeof(std::uint64_t)));
+    for (auto& s : v) s = string();
+    return v;
+  }
+  bool done() const { return pos_ == in_.size(); }
+
+ private:
+  const std::string& in_;
+  std::size_t pos_ = 0;
+};
+
+QuadMesh unpack_mesh(Unpacker& in) {
+  QuadMesh mesh;
+  const auto num_nodes = static_cast<Eigen::Index>(in.count(3 * sizeof(double)));
+  mesh.nodes.resize(3, num_nodes);
+  in.get(mesh.nodes.data(), static_cast<std::size_t>(mesh.nodes.size()) * sizeof(double));
+  const auto num_quads = static_cast<Eigen::Index>(in.count(4 * sizeof(MeshIndex)));
+  mesh.quads.resize(4, num_quads);
+  in.get(mesh.quads.data(), static_cast<std::size_t>(mesh.quads.size()) * sizeof(MeshIndex));
+  mesh.quad_surface = in.vector<int>();
+  mesh.surface_names = in.strings();
+  mesh.curves.resize(in.count(2 * sizeof(std::uint64_t)));
+  for (auto& c : mesh.curves) {
+    c.name = in.string();
+    c.lines = in.vector<LineElement>();
+  }
+  mesh.points.resize(in.count(2 * sizeof(std::uint64_t)));
+  for (auto& p : mesh.points) {
+    p.name = in.string();
+    p.nodes = in.vector<MeshIndex>();
+  }
+  return mesh;
+}
+
+bool write_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+std::string read_all(int fd) {
+  std::string out;
+  std::vector<char> buffer(std::size_t{1} << 20);
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer.data(), buffer.size());
+    if (n > 0) {
+      out.append(buffer.data(), static_cast<std::size_t>(n));
+    } else if (n == 0) {
+      return out;
+    } else if (errno != EINTR) {
+      throw std::system_error(errno, std::generic_category(), "reading the gmsh child's answer");
+    }
+  }
+}
+
+// The child: no core file (a crash is reported, not dumped into the user's directory), stderr
+// into the log, the import, its answer on the pipe. _exit: the parent's atexit handlers and
+// stdio buffers are the parent's.
+[[noreturn]] void run_child(int answer_fd, int log_fd, const std::filesystem::path& file, MeshKind kind,
+                            const MeshImportOptions& options) {
+  const struct rlimit no_core = {0, 0};
+  ::setrlimit(RLIMIT_CORE, &no_core);
+  ::prctl(PR_SET_DUMPABLE, 0, 0, 0, 0);  // nor to a core_pattern pipe (systemd-coredump, apport)
+  if (log_fd >= 0) ::dup2(log_fd, STDERR_FILENO);
+  std::vector<std::string> warnings;
+  std::string answer;
+  int code = 0;
+  try {
+    const QuadMesh mesh = import_here(file, kind, options, warnings, /*errors_to_stderr=*/log_fd >= 0);
+    answer = pack(&mesh, "", warnings);
+  } catch (const std::exception& e) {  // import_here throws InputError only; bad_alloc in pack
+    answer = pack(nullptr, e.what(), warnings);
+    code = 1;
+  } catch (...) {
+    answer = pack(nullptr, fmt::format("{}: gmsh failed (an exception of unknown type)", file.string()), warnings);
+    code = 1;
+  }
+  ::_exit(write_all(answer_fd, answer) ? code : 3);
+}
+
+// gmsh's own error lines from the child's stderr ("Error   : ..."), the last three; else the
+// last line there (e.g. glibc's "double free or corruption" before an abort); "" if none.
+std::string last_gmsh_errors(const std::string& log) {
+  std::vector<std::string> errors;
+  std::string last;
+  std::size_t start = 0;
+  while (start < log.size()) {
+    std::size_t end = log.find('\n', start);
+    if (end == std::string::npos) end = log.size();
+    std::string line = log.substr(start, end - start);
+    start = end + 1;
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    if (line.empty()) continue;
+    last = line;
+    for (const char* prefix : {"Error", "Fatal"}) {
+      if (line.rfind(prefix, 0) != 0) continue;
+      const std::size_t colon = line.find(':');
+      errors.push_back(colon == std::string::npos ? line : line.substr(line.find_first_not_of(' ', colon + 1)));
+    }
+  }
+  if (errors.size() > 3) errors.erase(errors.begin(), errors.end() - 3);
+  std::string text;
+  for (const auto& e : errors) text += (text.empty() ? "" : "; ") + e;
+  if (text.empty()) text = last.substr(0, 300);
+  return text;
+}
+
+// Kills and reaps the child if the parent leaves early (an exception while reading its answer).
+class Child {
+ public:
+  explicit Child(pid_t pid) : pid_(pid) {}
+  ~Child() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      wait();
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  int wait() {
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0)
+      if (errno != EINTR) throw std::system_error(errno, std::generic_category(), "waiting for the gmsh child");
+    pid_ = -1;
+    return status;
+  }
+
+ private:
+  pid_t pid_;
+};
+
+class Fd {
+ public:
+  explicit Fd(int fd = -1) : fd_(fd) {}
+  ~Fd() { reset(); }
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  int get() const { return fd_; }
+  void reset() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+
+ private:
+  int fd_;
+};
+
+QuadMesh import_in_child(const std::filesystem::path& file, MeshKind kind, const MeshImportOptions& options,
+                         std::vector<std::string>& warnings) {
+  int pipe_fds[2];
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
+    throw std::system_error(errno, std::generic_category(), "making a pipe for the gmsh child");
+  Fd answer_in(pipe_fds[0]), answer_out(pipe_fds[1]);
+  // The child's stderr: a file unlinked as it is made, so nothing is left behind in any case.
+  // Without one (no writable temporary directory) the child runs without it.
+  const std::string tmp = std::filesystem::temp_directory_path().string();
+  Fd log(::open(tmp.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600));
+  std::fflush(nullptr);  // else the child's first fflush would print the parent's buffered output again
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::system_error(errno, std::generic_category(), "starting the gmsh child process");
+  if (pid == 0) {
+    answer_in.reset();
+    run_child(answer_out.get(), log.get(), file, kind, options);
+  }
+  Child child(pid);
+  answer_out.reset();  // so that the read ends when the child ends
+  const std::string answer = read_all(answer_in.get());
+  const int status = child.wait();
+  std::string log_text;
+  if (log.get() >= 0 && ::lseek(log.get(), 0, SEEK_SET) == 0) log_text = read_all(log.get());
+  const std::string gmsh_said = last_gmsh_errors(log_text);
+  const std::string last_words = gmsh_said.empty() ? "" : fmt::format("; gmsh's last message: {}", gmsh_said);
+  const char* doing = kind == MeshKind::cad ? "importing or meshing it" : "running or meshing the script";
+
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    std::string what = ::strsignal(sig) != nullptr ? ::strsignal(sig) : "unknown signal";
+    if (!what.empty()) what[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(what[0])));
+    throw InputError(fmt::format("{}: gmsh crashed (signal {}, {}) while {}; Debian's gmsh 4.8.4 crashes in some "
+                                 "quad meshing algorithms (Mesh.Algorithm = 8 among them): see docs/fibregen.md, "
+                                 "\"Known limits\"{}",
+                                 file.string(), sig, what, doing, last_words));
+  }
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  try {
+    Unpacker in(answer);
+    char tag = 0;
+    in.get(&tag, 1);
+    if (tag == error_tag) {
+      const std::string error = in.string();
+      for (auto& w : in.strings()) warnings.push_back(std::move(w));
+      throw InputError(error);
+    }
+    if (tag != mesh_tag || code != 0) throw std::runtime_error("no mesh came back");
+    QuadMesh mesh = unpack_mesh(in);
+    for (auto& w : in.strings()) warnings.push_back(std::move(w));
+    if (!in.done()) throw std::runtime_error("the answer was longer than its mesh");
+    return mesh;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // gmsh called exit() (its Fatal errors do), or the answer was cut short
+    throw InputError(fmt::format("{}: gmsh ended the meshing process with exit status {} while {} ({}){}",
+                                 file.string(), code, doing, e.what(), last_words));
+  }
+}
+
+}  // namespace
+
+// .geo and CAD files are meshed in a child process (above); .msh files only go to gmsh's
+// reader here (binary or other versions: read_mesh reads ASCII 2.2/4.1 itself), in-process.
+QuadMesh read_gmsh_mesh(const std::filesystem::path& file, MeshKind kind, const MeshImportOptions& options,
+                        std::vector<std::string>& warnings) {
+  if (kind == MeshKind::gmsh_geometry || kind == MeshKind::cad) return import_in_child(file, kind, options, warnings);
+  return import_here(file, kind, options, warnings, /*errors_to_stderr=*/false);
 }
 
 }  // namespace fg

@@ -366,10 +366,14 @@ json scene_to_json(const Scene& s) {
                 {"energy_bound", s.guard.energy_bound}};
   j["static"] = {{"tolerance", s.statics.tolerance},
                  {"max_iterations", s.statics.max_iterations},
-                 {"load_steps", s.statics.load_steps},
                  {"first_step", s.statics.first_step},
                  {"max_step", s.statics.max_step},
                  {"dynamic_relaxation", s.statics.dynamic_relaxation}};
+  if (s.statics.load_steps > 0) {  // read back as given: the two ways are exclusive
+    j["static"].erase("first_step");
+    j["static"].erase("max_step");
+    j["static"]["load_steps"] = s.statics.load_steps;
+  }
   if (s.mode == RunMode::static_ib)
     j["static_ib"] = {{"velocity_tolerance", s.static_ib.velocity_tolerance},
                       {"displacement_tolerance", s.static_ib.displacement_tolerance}};

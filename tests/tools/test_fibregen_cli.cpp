@@ -303,6 +303,30 @@ TEST_F(FibregenCli, GeoScripts) {
   expect_input_error(file("syntax.geo", "Point(1) = {0, 0, 0};\nthis is not geo;\n"), cfg, {"syntax.geo", "line 2: syntax error"});
 }
 
+// gmsh 4.8.4 segfaults in Mesh.Algorithm = 8; fibregen meshes in a child process and reports
+// the crash as an input error (exit 1, nothing written), and no core file appears in the
+// working directory even where core dumps are on (ulimit -c unlimited, core_pattern "core").
+TEST_F(FibregenCli, GmshCrashIsAnInputError) {
+  const fs::path geo = file("algorithm8.geo", "Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 1, 0};\n"
+                                              "Point(4) = {0, 1, 0}; Line(1) = {1, 2}; Line(2) = {2, 3};\n"
+                                              "Line(3) = {3, 4}; Line(4) = {4, 1}; Curve Loop(1) = {1, 2, 3, 4};\n"
+                                              "Plane Surface(1) = {1}; Physical Surface(\"square\") = {1};\n"
+                                              "Mesh.Algorithm = 8; Mesh.RecombineAll = 1;\n");
+  const fs::path cfg = file("c.json", R"({"unit": "mm", "mesh_size": 0.2, "surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4}}})");
+  const fs::path out = path("net.json");
+  const Result r = fibregen(geo.string() + " -c " + cfg.string() + " -o " + out.string(),
+                            "cd " + dir_.string() + " && ulimit -c unlimited && ");
+  EXPECT_EQ(r.code, 1) << r.output;
+  for (const std::string needle : {"algorithm8.geo: gmsh crashed (signal 11, segmentation fault)", "docs/fibregen.md"})
+    EXPECT_NE(r.output.find(needle), std::string::npos) << "wanted '" << needle << "' in:\n" << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_NE(name.rfind("core", 0), 0u) << "core dump left: " << entry.path();
+    EXPECT_EQ(name.find(".tmp-"), std::string::npos) << entry.path();
+  }
+}
+
 // Meshes over 32 MB re-run fibregen once with glibc's huge-page tunable: the re-run gets the
 // arguments exactly (paths with spaces here), happens once (the test ends), and not at all
 // when the user set GLIBC_TUNABLES or for small meshes.

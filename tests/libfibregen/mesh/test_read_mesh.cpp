@@ -13,6 +13,7 @@
 #include <fstream>
 #include <numbers>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace fg {
@@ -158,6 +159,39 @@ TEST(ReadMesh, GmshFailuresAreInputErrors) {
   expect_read_error(write_temp("garbage.step", "ISO-10303-21;\nnot a step file\n"), "gmsh could not import it",
                     {1e-3, 0.5});
   expect_read_error(write_temp("garbage.igs", "not an iges file\n"), "gmsh", {1e-3, 0.5});
+}
+
+// gmsh 4.8.4 segfaults in Mesh.Algorithm = 8 (even on a unit square). .geo and CAD files are
+// meshed in a child process, so the crash is an InputError naming the file and the signal, with
+// gmsh's last error when it logged one; the child leaves no core file (core dumps allowed here,
+// so one would appear in the working directory if the child did not switch them off).
+TEST(ReadMesh, GmshCrashesAreInputErrors) {
+  struct rlimit saved {};
+  ASSERT_EQ(::getrlimit(RLIMIT_CORE, &saved), 0);
+  const struct rlimit allowed = {saved.rlim_max, saved.rlim_max};
+  ASSERT_EQ(::setrlimit(RLIMIT_CORE, &allowed), 0);
+  const auto cores = [] {
+    std::vector<std::string> found;
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::current_path()))
+      if (e.path().filename().string().rfind("core", 0) == 0) found.push_back(e.path().filename().string());
+    return found;
+  };
+  const std::vector<std::string> cores_before = cores();
+  expect_read_error(write_temp("algorithm8.geo", "Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 1, 0};\n"
+                                                 "Point(4) = {0, 1, 0}; Line(1) = {1, 2}; Line(2) = {2, 3};\n"
+                                                 "Line(3) = {3, 4}; Line(4) = {4, 1}; Curve Loop(1) = {1, 2, 3, 4};\n"
+                                                 "Plane Surface(1) = {1}; Physical Surface(\"square\") = {1};\n"
+                                                 "Mesh.Algorithm = 8; Mesh.RecombineAll = 1;\n"),
+                    "gmsh crashed (signal 11, segmentation fault) while running or meshing the script", {1e-3, 0.2});
+  // Here gmsh logs an error before it crashes: the message quotes it.
+  expect_read_error(write_temp("algorithm8_sphere.geo", "SetFactory(\"OpenCASCADE\");\nSphere(1) = {0, 0, 0, 1};\n"
+                                                        "Mesh.Algorithm = 8;\n"),
+                    "gmsh's last message: Full-quad recombination not ready yet for periodic surfaces", {1e-3, 0.5});
+  EXPECT_EQ(cores(), cores_before);
+  ASSERT_EQ(::setrlimit(RLIMIT_CORE, &saved), 0);
+  // The parent goes on meshing after a crash.
+  std::vector<std::string> warnings;
+  EXPECT_GT(read_mesh(data / "rectangle.geo", {1e-3, 0.5}, warnings).num_quads(), 0);
 }
 
 TEST(ReadMesh, StepIsImportedAndMeshed) {

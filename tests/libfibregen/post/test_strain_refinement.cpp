@@ -1,9 +1,10 @@
 // Which strain to trust (docs/ibpost.md): a clamped square membrane (10 mm, h = 0.1 mm,
 // E = 5.4 MPa, 16 kPa follower pressure, the paper's even split) solved to static
-// equilibrium with ib::statics on successively refined regular nets; the maximum first
-// principal strain beside the maximum fibre strain. A shear-free net has no stiffness
-// against in-plane shear, so the principal strain (which includes the shear) need not
-// converge, while the fibre strains should (DESIGN.md). Labelled slow; prints the table.
+// equilibrium with ib::statics on successively refined nets, regular (fibres along the
+// edges) and irregular (interior nodes jittered by 0.2 h); the maximum first principal strain
+// beside the maximum fibre strain. A shear-free net has no stiffness against in-plane shear,
+// so the principal strain (which includes the shear) need not converge, while the fibre
+// strains should (DESIGN.md). Labelled slow; prints the tables (docs/ibpost.md holds them).
 #include "post/element_fields.hpp"
 
 #include "forces/force_sum.hpp"

@@ -58,6 +58,11 @@ TEST_F(SceneStaticTest, LoadStepsGiveEqualSteps) {
   EXPECT_EQ(s.statics.load_steps, 20);
   EXPECT_DOUBLE_EQ(s.statics.first_step, 0.05);
   EXPECT_DOUBLE_EQ(s.statics.max_step, 0.05);
+  // The resolved scene (run.json) reads back the same.
+  const ib::Scene back = parse(ib::scene_to_json(s));
+  EXPECT_EQ(back.statics.load_steps, 20);
+  EXPECT_DOUBLE_EQ(back.statics.first_step, 0.05);
+  EXPECT_DOUBLE_EQ(back.structures[0].contact_distance, 5e-4);
 }
 
 TEST_F(SceneStaticTest, AdaptiveStepsByDefaultAndByKeys) {
