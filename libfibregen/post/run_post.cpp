@@ -387,7 +387,8 @@ PostReport run_post(const PostOptions& o) {
     in.nodes = &last.nodes;
     in.fields = &last;
     in.time = frames.back().time;
-    in.probes = probe_file;
+    // A run without probes (a static solve) writes a header only: nothing to plot.
+    if (probes && !probes->time.empty()) in.probes = probe_file;
     in.snapshot = snapshot;
     in.slice_at = std::isfinite(o.slice_at) ? o.slice_at : default_slice_at(o, last_X);
     make_plots(o, in, out->dir(), report);
