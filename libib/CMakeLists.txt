@@ -71,6 +71,7 @@ add_library(ib_run
   run/run_simulation.cpp
   run/run_static.cpp
   run/scene_setup.cpp
+  run/stable_dt.cpp
   run/state_checkpoint.cpp
 )
 add_library(ib::run ALIAS ib_run)

@@ -45,6 +45,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <system_error>
@@ -341,7 +342,7 @@ QuadMesh import_here(const std::filesystem::path& file, MeshKind kind, const Mes
 // ---- Meshing in a child process ----------------------------------------------------------
 // gmsh 4.8.4 segfaults inside its own meshing code on some inputs (Mesh.Algorithm = 8, full-quad
 // recombination of some surfaces; TOOLCHAIN.md), which no try/catch survives. So .geo and CAD
-// files are meshed by a forked child running import_here; it sends the finished QuadMesh (or
+// files are meshed by a forked child running import_here; it streams the finished QuadMesh (or
 // its InputError's message) and the warnings back through a pipe, as raw arrays: the parent
 // gets exactly the arrays the in-process import made (node order, groups, quad orientation),
 // with nothing written to disk. The child's stderr goes to an unlinked temporary file, so that
@@ -349,64 +350,86 @@ QuadMesh import_here(const std::filesystem::path& file, MeshKind kind, const Mes
 
 constexpr char mesh_tag = 'M', error_tag = 'E';
 
-void put(std::string& out, const void* data, std::size_t bytes) { out.append(static_cast<const char*>(data), bytes); }
-void put_count(std::string& out, std::size_t n) {
-  const std::uint64_t v = n;
-  put(out, &v, sizeof v);
-}
-void put_string(std::string& out, const std::string& s) {
-  put_count(out, s.size());
-  put(out, s.data(), s.size());
-}
-template <class T>
-void put_vector(std::string& out, const std::vector<T>& v) {
-  put_count(out, v.size());
-  put(out, v.data(), v.size() * sizeof(T));
-}
-
-// The child's answer: the tag, the mesh (or the error message), then the warnings.
-std::string pack(const QuadMesh* mesh, const std::string& error, const std::vector<std::string>& warnings) {
-  std::string out(1, mesh != nullptr ? mesh_tag : error_tag);
-  if (mesh != nullptr) {
-    put_count(out, static_cast<std::size_t>(mesh->nodes.cols()));
-    put(out, mesh->nodes.data(), static_cast<std::size_t>(mesh->nodes.size()) * sizeof(double));
-    put_count(out, static_cast<std::size_t>(mesh->quads.cols()));
-    put(out, mesh->quads.data(), static_cast<std::size_t>(mesh->quads.size()) * sizeof(MeshIndex));
-    put_vector(out, mesh->quad_surface);
-    put_count(out, mesh->surface_names.size());
-    for (const auto& name : mesh->surface_names) put_string(out, name);
-    put_count(out, mesh->curves.size());
-    for (const auto& c : mesh->curves) {
-      put_string(out, c.name);
-      put_vector(out, c.lines);
-    }
-    put_count(out, mesh->points.size());
-    for (const auto& p : mesh->points) {
-      put_string(out, p.name);
-      put_vector(out, p.nodes);
-    }
-  } else {
-    put_string(out, error);
-  }
-  put_count(out, warnings.size());
-  for (const auto& w : warnings) put_string(out, w);
-  return out;
-}
-
-// Reads pack()'s bytes back; a short answer (a child that died while writing) throws.
-class Unpacker {
+// The child's end of the pipe: small items buffered, large arrays written straight from memory.
+class PipeWriter {
  public:
-  explicit Unpacker(const std::string& in) : in_(in) {}
-  void get(void* data, std::size_t bytes) {
-    if (bytes > in_.size() - pos_) throw std::runtime_error("the answer was cut short");
-    std::copy_n(in_.data() + pos_, bytes, static_cast<char*>(data));
-    pos_ += bytes;
+  explicit PipeWriter(int fd) : fd_(fd) { buffer_.reserve(capacity); }
+  void put(const void* data, std::size_t bytes) {
+    if (buffer_.size() + bytes > capacity) {
+      flush();
+      if (bytes > capacity) return write_all(static_cast<const char*>(data), bytes);
+    }
+    buffer_.append(static_cast<const char*>(data), bytes);
   }
-  // A count of items of `item_bytes` each, checked against what is left before anything is allocated.
+  void count(std::size_t n) {
+    const std::uint64_t v = n;
+    put(&v, sizeof v);
+  }
+  void string(const std::string& s) {
+    count(s.size());
+    put(s.data(), s.size());
+  }
+  template <class T>
+  void vector(const std::vector<T>& v) {
+    count(v.size());
+    put(v.data(), v.size() * sizeof(T));
+  }
+  void strings(const std::vector<std::string>& v) {
+    count(v.size());
+    for (const auto& s : v) string(s);
+  }
+  void flush() {
+    write_all(buffer_.data(), buffer_.size());
+    buffer_.clear();
+  }
+  bool ok() const { return ok_; }
+
+ private:
+  static constexpr std::size_t capacity = std::size_t{1} << 16;
+  void write_all(const char* data, std::size_t bytes) {
+    while (ok_ && bytes > 0) {
+      const ssize_t n = ::write(fd_, data, bytes);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) ok_ = false;  // the parent is gone
+      if (n > 0) data += n, bytes -= static_cast<std::size_t>(n);
+    }
+  }
+  int fd_;
+  std::string buffer_;
+  bool ok_ = true;
+};
+
+// The parent's end: reads the items back in the same order, large arrays straight into place.
+// Ending early (a child that died while writing) throws.
+class PipeReader {
+ public:
+  explicit PipeReader(int fd) : fd_(fd), buffer_(std::size_t{1} << 16) {}
+  void get(void* data, std::size_t bytes) {
+    char* out = static_cast<char*>(data);
+    while (bytes > 0) {
+      if (pos_ == end_) {
+        if (bytes >= buffer_.size()) {  // straight into place
+          const std::size_t n = read_some(out, bytes);
+          if (n == 0) throw std::runtime_error("its answer was cut short");
+          out += n, bytes -= n;
+          continue;
+        }
+        pos_ = 0;
+        end_ = read_some(buffer_.data(), buffer_.size());
+        if (end_ == 0) throw std::runtime_error("its answer was cut short");
+      }
+      const std::size_t n = std::min(bytes, end_ - pos_);
+      std::copy_n(buffer_.data() + pos_, n, out);
+      pos_ += n, out += n, bytes -= n;
+    }
+  }
+  // A count of items of item_bytes each; one that cannot be (a garbled answer) throws before
+  // anything is allocated.
   std::size_t count(std::size_t item_bytes) {
     std::uint64_t n = 0;
     get(&n, sizeof n);
-    if (item_bytes > 0 && n > (in_.size() - pos_) / item_bytes) throw std::runtime_error("the answer was cut short");
+    if (n > (std::uint64_t{1} << 40) / std::max<std::size_t>(item_bytes, 1))
+      throw std::runtime_error("its answer was garbled");
     return static_cast<std::size_t>(n);
   }
   std::string string() {
@@ -425,20 +448,55 @@ class Unpacker {
     for (auto& s : v) s = string();
     return v;
   }
-  bool done() const { return pos_ == in_.size(); }
+  // Reads to the end, so that a child still writing is never left blocked; false if there was more.
+  bool drain() {
+    bool extra = pos_ < end_;
+    pos_ = end_ = 0;
+    while (!eof_) extra = read_some(buffer_.data(), buffer_.size()) > 0 || extra;
+    return !extra;
+  }
 
  private:
-  const std::string& in_;
-  std::size_t pos_ = 0;
+  std::size_t read_some(char* out, std::size_t bytes) {
+    for (;;) {
+      const ssize_t n = ::read(fd_, out, bytes);
+      if (n >= 0) {
+        eof_ = eof_ || n == 0;
+        return static_cast<std::size_t>(n);
+      }
+      if (errno != EINTR) throw std::system_error(errno, std::generic_category(), "reading the gmsh child's answer");
+    }
+  }
+  int fd_;
+  std::vector<char> buffer_;
+  std::size_t pos_ = 0, end_ = 0;
+  bool eof_ = false;
 };
 
-QuadMesh unpack_mesh(Unpacker& in) {
+void send_mesh(PipeWriter& out, const QuadMesh& mesh) {
+  out.count(static_cast<std::size_t>(mesh.nodes.cols()));
+  out.put(mesh.nodes.data(), static_cast<std::size_t>(mesh.nodes.size()) * sizeof(double));
+  out.count(static_cast<std::size_t>(mesh.quads.cols()));
+  out.put(mesh.quads.data(), static_cast<std::size_t>(mesh.quads.size()) * sizeof(MeshIndex));
+  out.vector(mesh.quad_surface);
+  out.strings(mesh.surface_names);
+  out.count(mesh.curves.size());
+  for (const auto& c : mesh.curves) {
+    out.string(c.name);
+    out.vector(c.lines);
+  }
+  out.count(mesh.points.size());
+  for (const auto& p : mesh.points) {
+    out.string(p.name);
+    out.vector(p.nodes);
+  }
+}
+
+QuadMesh receive_mesh(PipeReader& in) {
   QuadMesh mesh;
-  const auto num_nodes = static_cast<Eigen::Index>(in.count(3 * sizeof(double)));
-  mesh.nodes.resize(3, num_nodes);
+  mesh.nodes.resize(3, static_cast<Eigen::Index>(in.count(3 * sizeof(double))));
   in.get(mesh.nodes.data(), static_cast<std::size_t>(mesh.nodes.size()) * sizeof(double));
-  const auto num_quads = static_cast<Eigen::Index>(in.count(4 * sizeof(MeshIndex)));
-  mesh.quads.resize(4, num_quads);
+  mesh.quads.resize(4, static_cast<Eigen::Index>(in.count(4 * sizeof(MeshIndex))));
   in.get(mesh.quads.data(), static_cast<std::size_t>(mesh.quads.size()) * sizeof(MeshIndex));
   mesh.quad_surface = in.vector<int>();
   mesh.surface_names = in.strings();
@@ -455,35 +513,9 @@ QuadMesh unpack_mesh(Unpacker& in) {
   return mesh;
 }
 
-bool write_all(int fd, const std::string& bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
-std::string read_all(int fd) {
-  std::string out;
-  std::vector<char> buffer(std::size_t{1} << 20);
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer.data(), buffer.size());
-    if (n > 0) {
-      out.append(buffer.data(), static_cast<std::size_t>(n));
-    } else if (n == 0) {
-      return out;
-    } else if (errno != EINTR) {
-      throw std::system_error(errno, std::generic_category(), "reading the gmsh child's answer");
-    }
-  }
-}
-
 // The child: no core file (a crash is reported, not dumped into the user's directory), stderr
-// into the log, the import, its answer on the pipe. _exit: the parent's atexit handlers and
-// stdio buffers are the parent's.
+// into the log, the import, and its answer on the pipe: the tag, the mesh or the error message,
+// then the warnings. _exit: the parent's atexit handlers and stdio buffers are the parent's.
 [[noreturn]] void run_child(int answer_fd, int log_fd, const std::filesystem::path& file, MeshKind kind,
                             const MeshImportOptions& options) {
   const struct rlimit no_core = {0, 0};
@@ -491,19 +523,27 @@ std::string read_all(int fd) {
   ::prctl(PR_SET_DUMPABLE, 0, 0, 0, 0);  // nor to a core_pattern pipe (systemd-coredump, apport)
   if (log_fd >= 0) ::dup2(log_fd, STDERR_FILENO);
   std::vector<std::string> warnings;
-  std::string answer;
+  PipeWriter out(answer_fd);
   int code = 0;
   try {
     const QuadMesh mesh = import_here(file, kind, options, warnings, /*errors_to_stderr=*/log_fd >= 0);
-    answer = pack(&mesh, "", warnings);
-  } catch (const std::exception& e) {  // import_here throws InputError only; bad_alloc in pack
-    answer = pack(nullptr, e.what(), warnings);
-    code = 1;
-  } catch (...) {
-    answer = pack(nullptr, fmt::format("{}: gmsh failed (an exception of unknown type)", file.string()), warnings);
+    out.put(&mesh_tag, 1);
+    send_mesh(out, mesh);
+  } catch (...) {  // import_here throws InputError only (so nothing of the mesh was sent)
+    std::string error = fmt::format("{}: gmsh failed (an exception of unknown type)", file.string());
+    try {
+      throw;
+    } catch (const std::exception& e) {
+      error = e.what();
+    } catch (...) {
+    }
+    out.put(&error_tag, 1);
+    out.string(error);
     code = 1;
   }
-  ::_exit(write_all(answer_fd, answer) ? code : 3);
+  out.strings(warnings);
+  out.flush();
+  ::_exit(out.ok() ? code : 3);
 }
 
 // gmsh's own error lines from the child's stderr ("Error   : ..."), the last three; else the
@@ -533,6 +573,21 @@ std::string last_gmsh_errors(const std::string& log) {
   return text;
 }
 
+// The last 64 kB of the child's stderr log ("" without one).
+std::string log_tail(int fd) {
+  std::string text;
+  if (fd < 0) return text;
+  const off_t size = ::lseek(fd, 0, SEEK_END);
+  if (size < 0 || ::lseek(fd, std::max<off_t>(0, size - (off_t{1} << 16)), SEEK_SET) < 0) return text;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return text;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+}
+
 // Kills and reaps the child if the parent leaves early (an exception while reading its answer).
 class Child {
  public:
@@ -540,7 +595,8 @@ class Child {
   ~Child() {
     if (pid_ > 0) {
       ::kill(pid_, SIGKILL);
-      wait();
+      while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+      }
     }
   }
   Child(const Child&) = delete;
@@ -593,12 +649,29 @@ QuadMesh import_in_child(const std::filesystem::path& file, MeshKind kind, const
     run_child(answer_out.get(), log.get(), file, kind, options);
   }
   Child child(pid);
-  answer_out.reset();  // so that the read ends when the child ends
-  const std::string answer = read_all(answer_in.get());
+  answer_out.reset();  // so that reading ends when the child ends
+
+  // Read the whole answer first; what it means depends on how the child ended.
+  PipeReader in(answer_in.get());
+  char tag = 0;
+  std::optional<QuadMesh> mesh;
+  std::string error, broken;  // the child's InputError; what was wrong with its answer
+  std::vector<std::string> child_warnings;
+  try {
+    in.get(&tag, 1);
+    if (tag == mesh_tag) mesh = receive_mesh(in);
+    else if (tag == error_tag) error = in.string();
+    else throw std::runtime_error("its answer was garbled");
+    child_warnings = in.strings();
+  } catch (const std::runtime_error& e) {  // incl. system_error
+    broken = e.what();
+  }
+  if (!in.drain() && broken.empty()) broken = "its answer was garbled";
   const int status = child.wait();
-  std::string log_text;
-  if (log.get() >= 0 && ::lseek(log.get(), 0, SEEK_SET) == 0) log_text = read_all(log.get());
-  const std::string gmsh_said = last_gmsh_errors(log_text);
+  warnings.insert(warnings.end(), std::make_move_iterator(child_warnings.begin()),
+                  std::make_move_iterator(child_warnings.end()));
+
+  const std::string gmsh_said = last_gmsh_errors(log_tail(log.get()));
   const std::string last_words = gmsh_said.empty() ? "" : fmt::format("; gmsh's last message: {}", gmsh_said);
   const char* doing = kind == MeshKind::cad ? "importing or meshing it" : "running or meshing the script";
 
@@ -612,26 +685,11 @@ QuadMesh import_in_child(const std::filesystem::path& file, MeshKind kind, const
                                  file.string(), sig, what, doing, last_words));
   }
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  try {
-    Unpacker in(answer);
-    char tag = 0;
-    in.get(&tag, 1);
-    if (tag == error_tag) {
-      const std::string error = in.string();
-      for (auto& w : in.strings()) warnings.push_back(std::move(w));
-      throw InputError(error);
-    }
-    if (tag != mesh_tag || code != 0) throw std::runtime_error("no mesh came back");
-    QuadMesh mesh = unpack_mesh(in);
-    for (auto& w : in.strings()) warnings.push_back(std::move(w));
-    if (!in.done()) throw std::runtime_error("the answer was longer than its mesh");
-    return mesh;
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::runtime_error& e) {  // gmsh called exit() (its Fatal errors do), or the answer was cut short
-    throw InputError(fmt::format("{}: gmsh ended the meshing process with exit status {} while {} ({}){}",
-                                 file.string(), code, doing, e.what(), last_words));
-  }
+  if (broken.empty() && tag == error_tag) throw InputError(error);
+  if (broken.empty() && mesh && code == 0) return std::move(*mesh);
+  // gmsh called exit() (its Fatal errors do), or the answer was cut short.
+  throw InputError(fmt::format("{}: gmsh ended the meshing process with exit status {} while {} ({}){}", file.string(),
+                               code, doing, broken.empty() ? "no mesh came back" : broken, last_words));
 }
 
 }  // namespace

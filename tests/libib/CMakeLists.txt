@@ -39,7 +39,7 @@ target_compile_definitions(ib_test_membrane_case PRIVATE IB_BINARY_DIR="${PROJEC
 # grid-convergence study (LABELS slow; results in docs/validation.md).
 ib_add_test(NAME test_resume SOURCES run/test_resume.cpp LIBS ib::run ib_test_membrane_case)
 ib_add_test(NAME test_blowup_guard SOURCES run/test_blowup_guard.cpp LIBS ib::run ib_test_membrane_case)
-foreach(_case laplace_sphere ellipsoid_relaxation static_ib)
+foreach(_case laplace_sphere ellipsoid_relaxation static_ib stability)
   ib_add_test(NAME test_${_case} SOURCES run/test_${_case}.cpp LIBS ib::run ib_test_membrane_case)
   ib_add_test(NAME test_${_case}_slow SOURCES run/test_${_case}.cpp LIBS ib::run ib_test_membrane_case LABELS slow)
   target_compile_definitions(test_${_case}_slow PRIVATE IB_SLOW_CASES)
