@@ -8,63 +8,98 @@
 
 namespace ib {
 
-StiffSpring stiffest_spring(const fg::Network& net, const std::string& name) {
-  StiffSpring s;
+StiffestSprings stiffest_springs(const fg::Network& net, const std::string& name) {
+  StiffestSprings s;
   for (std::size_t k = 0; k < net.segments.size(); ++k) {
     const auto& g = net.segments[k];
-    if (g.stiffness > s.stiffness)
-      s = {fmt::format("segment {} (points {}-{}) of {}", k, g.i, g.j, name), g.stiffness};
+    if (g.stiffness > s.segment.stiffness)
+      s.segment = {fmt::format("segment {} (points {}-{}) of {}", k, g.i, g.j, name), g.stiffness};
   }
   for (std::size_t k = 0; k < net.tethers.size(); ++k) {
     const auto& t = net.tethers[k];
-    if (t.stiffness > s.stiffness) s = {fmt::format("tether {} (point {}) of {}", k, t.point, name), t.stiffness};
+    if (t.stiffness > s.tether.stiffness)
+      s.tether = {fmt::format("tether {} (point {}) of {}", k, t.point, name), t.stiffness};
   }
   return s;
 }
 
+StiffestSprings stiffer(const StiffestSprings& a, const StiffestSprings& b) {
+  return {b.segment.stiffness > a.segment.stiffness ? b.segment : a.segment,
+          b.tether.stiffness > a.tether.stiffness ? b.tether : a.tether};
+}
+
 // Measured on the prestressed cubed-sphere membrane (docs/stability.md): the largest
-// stable dt divided by sqrt(rho h^3 / s_max), the smallest over the stiffness and grid
-// sweeps (so that the estimate is not above any measured limit).
-double inertial_constant(KernelType kernel) {
+// stable dt divided by sqrt(rho h^3 / s), the smallest over the stiffness and grid sweeps
+// (so that the estimate is at or below every measured limit), rounded down.
+double inertial_constant(KernelType kernel, SpringKind kind) {
+  if (kind == SpringKind::tether) {
+    switch (kernel) {
+      case KernelType::ib4: return 2.8;
+      case KernelType::ib3: return 2.8;
+      case KernelType::ib6: return 2.8;
+      case KernelType::bspline4: return 2.8;
+    }
+  }
   switch (kernel) {
-    case KernelType::ib4: return 1.0;
-    case KernelType::ib3: return 1.0;
-    case KernelType::ib6: return 1.0;
-    case KernelType::bspline4: return 1.0;
+    case KernelType::ib4: return 6.4;
+    case KernelType::ib3: return 5.3;
+    case KernelType::ib6: return 7.8;
+    case KernelType::bspline4: return 5.4;
   }
   return 1.0;
 }
 
-double viscous_constant(KernelType kernel) {
-  switch (kernel) {
-    case KernelType::ib4: return 1.0;
-    case KernelType::ib3: return 1.0;
-    case KernelType::ib6: return 1.0;
-    case KernelType::bspline4: return 1.0;
-  }
-  return 1.0;
+// From the most viscous runs (dt_max >> rho h^2 / mu), rounded down.
+double viscous_constant(KernelType kernel, SpringKind kind) {
+  (void)kernel;
+  (void)kind;
+  return 0.9;
 }
 
-StableDt stable_dt(double rho, double mu, double h, KernelType kernel, double s_max) {
+namespace {
+
+struct KindLimit {
+  double dt, inertial, viscous;
+};
+
+KindLimit limit_of(double rho, double mu, double h, KernelType kernel, SpringKind kind, double s) {
+  if (!(s > 0.0)) {
+    const double inf = std::numeric_limits<double>::infinity();
+    return {inf, inf, inf};
+  }
+  const double in = inertial_constant(kernel, kind) * std::sqrt(rho * h * h * h / s);
+  const double vi = viscous_constant(kernel, kind) * mu * h / s;
+  return {std::max(in, vi), in, vi};
+}
+
+}  // namespace
+
+StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const StiffestSprings& springs) {
+  const KindLimit seg = limit_of(rho, mu, h, kernel, SpringKind::segment, springs.segment.stiffness);
+  const KindLimit teth = limit_of(rho, mu, h, kernel, SpringKind::tether, springs.tether.stiffness);
   StableDt e;
-  e.c_s = inertial_constant(kernel);
-  e.c_v = viscous_constant(kernel);
-  if (!(s_max > 0.0)) {
-    e.dt = e.inertial = e.viscous = std::numeric_limits<double>::infinity();
-    e.formula = "no springs: no structural limit";
+  const bool by_tether = teth.dt < seg.dt;
+  const KindLimit& L = by_tether ? teth : seg;
+  e.kind = by_tether ? SpringKind::tether : SpringKind::segment;
+  e.limiting = by_tether ? springs.tether : springs.segment;
+  e.dt = L.dt;
+  e.inertial = L.inertial;
+  e.viscous = L.viscous;
+  if (!std::isfinite(e.dt)) {
+    e.formula = "no springs: no structural time-step limit";
     return e;
   }
-  e.inertial = e.c_s * std::sqrt(rho * h * h * h / s_max);
-  e.viscous = e.c_v * mu * h / s_max;
-  e.dt = std::max(e.inertial, e.viscous);
+  const double s = e.limiting.stiffness;
+  const char* kind = by_tether ? "tether" : "segment";
   const auto k = to_string(kernel);
-  e.formula = e.inertial >= e.viscous
-                  ? fmt::format("dt_s = C_s sqrt(rho h^3 / s_max) = {} x sqrt({:.4g} kg/m^3 x ({:.4g} m)^3 / {:.4g} N/m) = "
-                                "{:.4g} s (C_s of kernel {}; the viscous dt_v = C_v mu h / s_max = {:.4g} s is smaller)",
-                                e.c_s, rho, h, s_max, e.inertial, k, e.viscous)
-                  : fmt::format("dt_v = C_v mu h / s_max = {} x {:.4g} Pa s x {:.4g} m / {:.4g} N/m = {:.4g} s (C_v of "
-                                "kernel {}; the inertial dt_s = C_s sqrt(rho h^3 / s_max) = {:.4g} s is smaller)",
-                                e.c_v, mu, h, s_max, e.viscous, k, e.inertial);
+  e.formula =
+      L.inertial >= L.viscous
+          ? fmt::format("dt_s = C_s sqrt(rho h^3 / s) = {} x sqrt({:.4g} kg/m^3 x ({:.4g} m)^3 / {:.4g} N/m) = {:.4g} s "
+                        "(C_s of a {} with kernel {}; the viscous dt_v = C_v mu h / s = {:.4g} s is smaller)",
+                        inertial_constant(kernel, e.kind), rho, h, s, L.inertial, kind, k, L.viscous)
+          : fmt::format("dt_v = C_v mu h / s = {} x {:.4g} Pa s x {:.4g} m / {:.4g} N/m = {:.4g} s (C_v of a {} "
+                        "with kernel {}; the inertial dt_s = C_s sqrt(rho h^3 / s) = {:.4g} s is smaller)",
+                        viscous_constant(kernel, e.kind), mu, h, s, L.viscous, kind, k, L.inertial);
   return e;
 }
 

@@ -1,15 +1,17 @@
 #pragma once
 // The time-step limit of the explicit IB scheme (docs/stability.md). The structure is
 // advanced explicitly (the forces of Eq. 2 are evaluated at the predicted X^{n+1/2}), so
-// the stiffest spring s_max sets the step: a fibre point carries about a grid cell of fluid,
+// the stiffest spring s sets the step: a fibre point carries about a grid cell of fluid,
 // mass ~ rho h^3, and the step must resolve the period of that mass on the spring,
-//     dt_s = C_s(kernel) sqrt(rho h^3 / s_max),
-// with C_s fitted per kernel from the stress test tests/libib/run/test_stability.cpp.
-// Viscosity is Crank-Nicolson (implicit) and never limits the step by itself; where the
-// fluid is so viscous that it damps the point within a step (dt >> rho h^2 / mu) the
+//     dt_s = C_s sqrt(rho h^3 / s),
+// with C_s fitted per kernel, separately for segments (between two moving points) and
+// tethers (a point held at a fixed anchor, stiffer per N/m), from the stress test
+// tests/libib/run/test_stability.cpp. Viscosity is Crank-Nicolson (implicit) and never
+// limits the step; where the fluid damps a point within a step (dt >~ rho h^2 / mu) the
 // point relaxes like dX/dt = -s X / (c mu h) and the limit becomes the larger
-//     dt_v = C_v(kernel) mu h / s_max,
-// so the estimate is max(dt_s, dt_v) (viscosity only ever helps).
+//     dt_v = C_v mu h / s,
+// so each kind's limit is max(dt_s, dt_v) (viscosity only ever helps), and the estimate is
+// the smaller of the segments' and the tethers' limits.
 
 #include "kernels/kernel_type.hpp"
 #include "network/network.hpp"
@@ -18,30 +20,38 @@
 
 namespace ib {
 
-// The stiffest spring of one network (segments and tethers).
+// The stiffest spring of one kind (segments or tethers) of a network or scene.
 struct StiffSpring {
   std::string what;        // e.g. "segment 12 (points 40-41) of sphere.json" / "tether 3 (point 7) of ..."
-  double stiffness = 0.0;  // [N/m]
+  double stiffness = 0.0;  // [N/m]; 0: none of this kind
 };
 
-// The stiffest segment or tether of `net`; `name` names the network in `what`. Zero
-// stiffness and an empty `what` for a network without springs.
-StiffSpring stiffest_spring(const fg::Network& net, const std::string& name);
-
-struct StableDt {
-  double inertial = 0.0;  // dt_s = C_s sqrt(rho h^3 / s_max) [s]
-  double viscous = 0.0;   // dt_v = C_v mu h / s_max [s]
-  double dt = 0.0;        // max(inertial, viscous) [s]; +inf without springs
-  double c_s = 0.0, c_v = 0.0;  // the kernel's constants
-  std::string formula;    // how dt came about, with the numbers
+struct StiffestSprings {
+  StiffSpring segment, tether;
 };
+
+// The stiffest segment and tether of `net`; `name` names the network in `what`.
+StiffestSprings stiffest_springs(const fg::Network& net, const std::string& name);
+// The stiffer of each kind of a and b.
+StiffestSprings stiffer(const StiffestSprings& a, const StiffestSprings& b);
+
+enum class SpringKind { segment, tether };
 
 // The fitted constants (docs/stability.md, "Fitted constants").
-double inertial_constant(KernelType kernel);
-double viscous_constant(KernelType kernel);
+double inertial_constant(KernelType kernel, SpringKind kind);  // C_s
+double viscous_constant(KernelType kernel, SpringKind kind);   // C_v
+
+struct StableDt {
+  double dt = 0.0;         // the estimate [s]; +inf without springs
+  StiffSpring limiting;    // the spring that sets it
+  SpringKind kind = SpringKind::segment;
+  double inertial = 0.0;   // its dt_s [s]
+  double viscous = 0.0;    // its dt_v [s]
+  std::string formula;     // how dt came about, with the numbers
+};
 
 // The estimate for density rho [kg/m^3], viscosity mu [Pa s], grid spacing h [m] (the
-// smallest of the three), the kernel and the stiffest spring s_max [N/m].
-StableDt stable_dt(double rho, double mu, double h, KernelType kernel, double s_max);
+// smallest of the three), the kernel and the stiffest springs.
+StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const StiffestSprings& springs);
 
 }  // namespace ib

@@ -4,6 +4,8 @@
 #include "scene/flow_scene.hpp"
 
 #include "network/input_error.hpp"
+#include "network/network_io.hpp"
+#include "run/stable_dt.hpp"
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
@@ -11,6 +13,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <numbers>
 #include <set>
 
@@ -117,10 +120,30 @@ FluidSpec parse_fluid(JsonReader r) {
   return f;
 }
 
-TimeSpec parse_time(JsonReader r) {
+// `estimate`: the stable-dt estimate of the scene's springs, called only for "dt": "auto".
+TimeSpec parse_time(JsonReader r, bool dt_is_string, const std::function<StableDt()>& estimate) {
   TimeSpec t;
-  t.dt = r.number("dt", 1.0e-12, 1.0e3);
-  t.end = r.number("end", 0.0, huge);
+  if (dt_is_string) {
+    const auto v = r.string("dt");
+    if (v != "auto") r.fail("dt", fmt::format("expected a number in [1e-12, 1000] or \"auto\", got \"{}\"", v));
+    t.dt_auto = true;
+    t.dt_safety = r.number("dt_safety", t.dt_safety, 1.0e-3, 1.0);
+    const StableDt e = estimate();
+    if (!std::isfinite(e.dt))
+      r.fail("dt", "\"auto\" estimates dt from the springs, but the scene's networks have none: give a number");
+    t.dt_estimate = e.dt;
+    t.dt_set_by = fmt::format("the stiffest {}: {}, s = {:.6g} N/m; {}", e.kind == SpringKind::tether ? "tether" : "segment",
+                              e.limiting.what, e.limiting.stiffness, e.formula);
+    const double target = t.dt_safety * e.dt;
+    t.end = r.number("end", 0.0, huge);
+    // The largest dt <= target that output_every (when given, else end) is a whole multiple of.
+    const double span = r.has("output_every") ? r.number("output_every", 1.0e-12, huge) : t.end;
+    t.dt = span > 0.0 ? span / std::ceil(span / target * (1.0 - 1.0e-12)) : target;
+  } else {
+    if (r.has("dt_safety")) r.fail("dt_safety", "only with \"dt\": \"auto\"");
+    t.dt = r.number("dt", 1.0e-12, 1.0e3);
+    t.end = r.number("end", 0.0, huge);
+  }
   t.num_steps = t.end == 0.0 ? 0 : whole_ratio(r, "end", t.end, t.dt, "dt");
   // Default: about 100 outputs.
   const auto default_stride = std::max<std::int64_t>(1, t.num_steps / 100);
@@ -263,10 +286,22 @@ Scene parse_scene(const json& j, const fs::path& file) {
   if (auto f = r.object("fluid")) scene.fluid = parse_fluid(std::move(*f));
   else if (scene.needs_fluid()) r.fail("fluid", "required object is missing");
 
-  if (auto t = r.object("time")) scene.time = parse_time(std::move(*t));
+  scene.kernel = enum_choice(r, "kernel", kernel_names, KernelType::ib4);
+  // "dt": "auto" needs the springs: read the networks' stiffest ones (docs/stability.md).
+  const auto estimate = [&] {
+    StiffestSprings springs;
+    for (const auto& st : scene.structures)
+      springs = stiffer(springs, stiffest_springs(fg::read_network(st.network), st.network.filename().string()));
+    const auto& f = scene.fluid;
+    const double h = std::min({f.box[0] / f.grid[0], f.box[1] / f.grid[1], f.box[2] / f.grid[2]});
+    return stable_dt(f.density, f.viscosity, h, scene.kernel, springs);
+  };
+  const auto time_it = j.find("time");
+  const bool dt_is_string = time_it != j.end() && time_it->is_object() && time_it->contains("dt") &&
+                            (*time_it)["dt"].is_string();
+  if (auto t = r.object("time")) scene.time = parse_time(std::move(*t), dt_is_string, estimate);
   else if (scene.needs_fluid()) r.fail("time", "required object is missing");
 
-  scene.kernel = enum_choice(r, "kernel", kernel_names, KernelType::ib4);
   const int support = scene.kernel == KernelType::ib3 ? 3 : scene.kernel == KernelType::ib6 ? 6 : 4;
   for (std::size_t d = 0; d < 3; ++d)
     if (scene.needs_fluid() && scene.fluid.grid[d] < support)
@@ -338,6 +373,10 @@ json scene_to_json(const Scene& s) {
                {"end", s.time.end},
                {"output_every", s.time.output_every},
                {"checkpoint_every", s.time.checkpoint_every}};
+  if (s.time.dt_auto) {  // echoed as given: parsing it again derives the same dt
+    j["time"]["dt"] = "auto";
+    j["time"]["dt_safety"] = s.time.dt_safety;
+  }
   j["kernel"] = kernel_name(s.kernel);
   j["probes"] = json::array();
   for (const auto& p : s.probes)

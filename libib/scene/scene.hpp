@@ -59,6 +59,12 @@ struct FluidSpec {
 
 struct TimeSpec {
   double dt = 1.0e-5;             // [s]
+  // "dt": "auto" (docs/stability.md): dt = dt_safety x the stable estimate of
+  // run/stable_dt.hpp, rounded down so that output_every (or end) is a whole multiple.
+  bool dt_auto = false;
+  double dt_safety = 0.5;
+  double dt_estimate = 0.0;  // auto: the stable estimate [s] (computed at parse time)
+  std::string dt_set_by;     // auto: the spring that set it and the formula
   double end = 0.01;              // [s]
   double output_every = 0.001;    // [s], a multiple of dt
   std::int64_t checkpoint_every = 0;  // steps between checkpoints; 0: only at the end

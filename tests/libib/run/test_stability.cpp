@@ -42,7 +42,8 @@ constexpr double box = 0.04, rho = 1000.0;
 
 struct Prepared {
   fg::Network net;
-  double s_max = 0.0;
+  double s_max = 0.0;  // the stiffest spring (segment or tether) [N/m]
+  ib::StiffestSprings springs;
   double h = 0.0;
 };
 
@@ -67,7 +68,8 @@ Prepared prepare(const Case& c) {
   if (c.tether_factor > 0.0)
     for (Eigen::Index k = 0; k < p.net.points.cols(); k += 4)
       p.net.tethers.push_back({k, p.net.points.col(k), c.tether_factor * s_seg});
-  p.s_max = ib::stiffest_spring(p.net, "membrane").stiffness;
+  p.springs = ib::stiffest_springs(p.net, "membrane");
+  p.s_max = std::max(p.springs.segment.stiffness, p.springs.tether.stiffness);
   p.h = box / c.grid;
   return p;
 }
@@ -76,7 +78,7 @@ Prepared prepare(const Case& c) {
 double spring_time(const Prepared& p) { return std::sqrt(rho * p.h * p.h * p.h / p.s_max); }
 
 ib::StableDt estimate(const Case& c, const Prepared& p) {
-  return ib::stable_dt(rho, c.mu, p.h, c.kernel, p.s_max);
+  return ib::stable_dt(rho, c.mu, p.h, c.kernel, p.springs);
 }
 
 // One trial: true when N steps of dt stay stable.
@@ -184,6 +186,15 @@ TEST(StabilityMap, Print) {
   for (double mu : {1e-3, 1e-1, 1.0, 10.0, 100.0, 1000.0}) { Case c = base; c.mu = mu; row("viscosity", c); }
   for (double mu : {10.0, 100.0, 1000.0}) { Case c = base; c.mu = mu; c.E = 1e7; row("viscosity", c); }
   for (double f : {1.0, 10.0}) { Case c = base; c.tether_factor = f; row("tethers", c); }
+  for (auto k : {ib::KernelType::ib3, ib::KernelType::ib6, ib::KernelType::bspline4}) {
+    Case c = base; c.kernel = k; c.tether_factor = 10.0; row("tethers", c);
+  }
+  for (int n : {24, 32}) { Case c = base; c.grid = n; c.tether_factor = 10.0; row("tethers", c); }
+  { Case c = base; c.tether_factor = 10.0; c.mu = 1e4; row("tethers", c); }
+  for (auto k : {ib::KernelType::ib3, ib::KernelType::ib6, ib::KernelType::bspline4}) {
+    Case c = base; c.kernel = k; c.mu = 1000.0; row("viscosity", c);
+  }
+  { Case c = base; c.mu = 1e4; row("viscosity", c); }
   { Case c = base; c.convection = true; row("convection", c); }
   { Case c = base; c.steps = 1000; row("1000 steps", c); }
 }
