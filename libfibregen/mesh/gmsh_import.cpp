@@ -516,8 +516,11 @@ QuadMesh receive_mesh(PipeReader& in) {
 // The child: no core file (a crash is reported, not dumped into the user's directory), stderr
 // into the log, the import, and its answer on the pipe: the tag, the mesh or the error message,
 // then the warnings. _exit: the parent's atexit handlers and stdio buffers are the parent's.
-[[noreturn]] void run_child(int answer_fd, int log_fd, const std::filesystem::path& file, MeshKind kind,
-                            const MeshImportOptions& options) {
+[[noreturn]] void run_child(pid_t parent, int answer_fd, int log_fd, const std::filesystem::path& file,
+                            MeshKind kind, const MeshImportOptions& options) {
+  // A parent killed meanwhile takes the child with it, rather than leave it meshing for nobody.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL, 0, 0, 0);
+  if (::getppid() != parent) ::_exit(4);  // it died before the line above
   const struct rlimit no_core = {0, 0};
   ::setrlimit(RLIMIT_CORE, &no_core);
   ::prctl(PR_SET_DUMPABLE, 0, 0, 0, 0);  // nor to a core_pattern pipe (systemd-coredump, apport)
@@ -642,11 +645,12 @@ QuadMesh import_in_child(const std::filesystem::path& file, MeshKind kind, const
   std::fflush(nullptr);  // else the child's first fflush would print the parent's buffered output again
   std::cout.flush();
   std::cerr.flush();
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::system_error(errno, std::generic_category(), "starting the gmsh child process");
   if (pid == 0) {
     answer_in.reset();
-    run_child(answer_out.get(), log.get(), file, kind, options);
+    run_child(parent, answer_out.get(), log.get(), file, kind, options);
   }
   Child child(pid);
   answer_out.reset();  // so that reading ends when the child ends
@@ -679,6 +683,10 @@ QuadMesh import_in_child(const std::filesystem::path& file, MeshKind kind, const
     const int sig = WTERMSIG(status);
     std::string what = ::strsignal(sig) != nullptr ? ::strsignal(sig) : "unknown signal";
     if (!what.empty()) what[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(what[0])));
+    if (sig == SIGKILL || sig == SIGTERM || sig == SIGINT || sig == SIGHUP)  // from outside: the OOM killer, a user
+      throw InputError(fmt::format("{}: the gmsh process meshing it was stopped from outside (signal {}, {}; "
+                                   "SIGKILL: perhaps out of memory) while {}{}",
+                                   file.string(), sig, what, doing, last_words));
     throw InputError(fmt::format("{}: gmsh crashed (signal {}, {}) while {}; Debian's gmsh 4.8.4 crashes in some "
                                  "quad meshing algorithms (Mesh.Algorithm = 8 among them): see docs/fibregen.md, "
                                  "\"Known limits\"{}",

@@ -2,6 +2,9 @@
 
 #include <ibvalve/version.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 namespace ib {
 
 using nlohmann::json;
@@ -18,6 +21,29 @@ json structures_json(const SceneSetup& setup) {
   return a;
 }
 
+json time_step_json(const Scene& scene, const SceneSetup& setup) {
+  const StableDt e = stable_dt_of(scene, setup);
+  json j = {{"dt", scene.time.dt}, {"auto", scene.time.dt_auto}};
+  if (scene.time.dt_auto) j["safety"] = scene.time.dt_safety;
+  if (std::isfinite(e.dt)) {
+    j["estimate"] = e.dt;
+    j["dt_over_estimate"] = scene.time.dt / e.dt;
+    j["set_by"] = {{"kind", e.kind == SpringKind::tether ? "tether" : "segment"},
+                   {"spring", e.limiting.what},
+                   {"stiffness", e.limiting.stiffness},
+                   {"inertial", e.inertial},
+                   {"viscous", e.viscous},
+                   {"formula", e.formula}};
+  }
+  return j;
+}
+
+StableDt stable_dt_of(const Scene& scene, const SceneSetup& setup) {
+  const auto& f = scene.fluid;
+  const double h = std::min({f.box[0] / f.grid[0], f.box[1] / f.grid[1], f.box[2] / f.grid[2]});
+  return stable_dt(f.density, f.viscosity, h, scene.kernel, setup.springs);
+}
+
 json run_json(const RunInfo& info, const char* status, const RunSummary& summary,
               const RunTimes& times, const PhaseTimes& phases) {
   json j;
@@ -29,6 +55,7 @@ json run_json(const RunInfo& info, const char* status, const RunSummary& summary
   j["scene_file"] = std::filesystem::absolute(info.scene->file).lexically_normal().string();
   j["scene"] = scene_to_json(*info.scene);
   j["structures"] = structures_json(*info.setup);
+  if (info.scene->needs_fluid()) j["time_step"] = time_step_json(*info.scene, *info.setup);
   j["points"] = info.setup->X.cols();
   j["threads"] = info.threads;
   if (info.resumed_from) j["resumed_from_step"] = *info.resumed_from;

@@ -35,6 +35,13 @@ struct RunInfo {
 nlohmann::json run_json(const RunInfo& info, const char* status, const RunSummary& summary,
                         const RunTimes& times, const PhaseTimes& phases);
 
+// The stable-dt estimate of the scene's springs on its grid (run/stable_dt.hpp).
+StableDt stable_dt_of(const Scene& scene, const SceneSetup& setup);
+
+// "time_step" of run.json: dt, whether it was "auto" (and its safety factor), the stable
+// estimate, dt / estimate and the spring that sets the estimate, with the formula.
+nlohmann::json time_step_json(const Scene& scene, const SceneSetup& setup);
+
 // The structures block alone (static mode writes it too).
 nlohmann::json structures_json(const SceneSetup& setup);
 

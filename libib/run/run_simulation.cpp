@@ -146,6 +146,10 @@ std::string blowup_message(const GuardSample& g, const std::string& what, const 
     msg += fmt::format(". The stiffest spring is {} with stiffness {:.4g} N/m; its time scale "
                        "sqrt(rho h^3 / s) = {:.3g} s against dt = {:.3g} s",
                        setup.stiffest.what, setup.stiffest.stiffness, t_spring, scene.time.dt);
+    const StableDt e = stable_dt_of(scene, setup);
+    if (std::isfinite(e.dt))
+      msg += fmt::format("; the stable estimate is {:.3g} s (set by {}; docs/stability.md): try dt <= {:.3g} s "
+                         "or \"dt\": \"auto\"", e.dt, e.limiting.what, 0.5 * e.dt);
   }
   msg += checkpoint.empty() ? ". No checkpoint was written."
                             : fmt::format(". The last good checkpoint is {}.", checkpoint);
@@ -203,6 +207,20 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   params.kernel = scene.kernel;
   params.threads = opt.threads;
   params.fft_planning = opt.fft_planning;
+  // What sets the step (docs/stability.md): said for "auto", warned about above the estimate.
+  const StableDt stable = stable_dt_of(scene, setup);
+  if (scene.time.dt_auto) {
+    if (!opt.quiet)
+      spdlog::info("time.dt = \"auto\": dt = {:.4g} s = {:.3g} x the stable estimate {:.4g} s (time.dt_safety = {}), set by {}",
+                   scene.time.dt, scene.time.dt / scene.time.dt_estimate, scene.time.dt_estimate,
+                   scene.time.dt_safety, scene.time.dt_set_by);
+  } else if (scene.time.dt > stable.dt) {
+    spdlog::warn("{}: time.dt = {:.4g} s is above the stable estimate {:.4g} s (x {:.3g}) set by the stiffest {}: {}, "
+                 "s = {:.6g} N/m ({}); the run may blow up: use a smaller dt or \"dt\": \"auto\" (docs/stability.md)",
+                 scene.file.string(), scene.time.dt, stable.dt, scene.time.dt / stable.dt,
+                 stable.kind == SpringKind::tether ? "tether" : "segment", stable.limiting.what,
+                 stable.limiting.stiffness, stable.formula);
+  }
   std::vector<const ForceModel*> forces;
   if (!setup.forces.empty()) forces.push_back(&setup.forces);
   IbIntegrator integ(grid, params, forces, opt.wisdom_path);

@@ -6,6 +6,7 @@
 
 #include "forces/force_sum.hpp"
 #include "network/network.hpp"
+#include "run/stable_dt.hpp"
 #include "scene/scene.hpp"
 
 #include <Eigen/Core>
@@ -32,6 +33,7 @@ struct SceneSetup {
   Eigen::Matrix3Xd X;  // all points, 3 x #points [m]
   ForceSum forces;
   StiffestSpring stiffest;
+  StiffestSprings springs;  // the stiffest segment and tether, for the stable dt (run/stable_dt.hpp)
 };
 
 // Reads the networks (fg::read_network) and builds the force models. Throws

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <unordered_map>
 
 namespace ib {
 
@@ -24,8 +26,36 @@ StiffestSprings stiffest_springs(const fg::Network& net, const std::string& name
 }
 
 StiffestSprings stiffer(const StiffestSprings& a, const StiffestSprings& b) {
-  return {b.segment.stiffness > a.segment.stiffness ? b.segment : a.segment,
-          b.tether.stiffness > a.tether.stiffness ? b.tether : a.tether};
+  StiffestSprings s{b.segment.stiffness > a.segment.stiffness ? b.segment : a.segment,
+                    b.tether.stiffness > a.tether.stiffness ? b.tether : a.tether};
+  const bool cell_b = b.tether_cell > a.tether_cell;
+  s.tether_cell = cell_b ? b.tether_cell : a.tether_cell;
+  s.tether_cell_count = cell_b ? b.tether_cell_count : a.tether_cell_count;
+  return s;
+}
+
+void add_tether_sites(const fg::Network& net, const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
+                      std::vector<TetherSite>& sites) {
+  for (const auto& th : net.tethers) sites.push_back({R * net.points.col(th.point) + t, th.stiffness});
+}
+
+void tether_cells(const std::vector<TetherSite>& sites, const Eigen::Vector3d& box, const std::array<int, 3>& n,
+                  StiffestSprings& springs) {
+  std::unordered_map<std::int64_t, std::pair<double, int>> cells;
+  for (const auto& site : sites) {
+    std::int64_t key = 0;
+    for (int d = 0; d < 3; ++d) {
+      const auto i = static_cast<std::int64_t>(std::floor(site.x[d] / box[d] * n[d]));
+      key = key * n[d] + ((i % n[d]) + n[d]) % n[d];  // periodic
+    }
+    auto& [sum, count] = cells[key];
+    sum += site.stiffness;
+    ++count;
+  }
+  springs.tether_cell = 0.0;
+  springs.tether_cell_count = 0;
+  for (const auto& [key, c] : cells)
+    if (c.first > springs.tether_cell) std::tie(springs.tether_cell, springs.tether_cell_count) = c;
 }
 
 // Measured on the prestressed cubed-sphere membrane (docs/stability.md): the largest
@@ -35,9 +65,9 @@ double inertial_constant(KernelType kernel, SpringKind kind) {
   if (kind == SpringKind::tether) {
     switch (kernel) {
       case KernelType::ib4: return 2.8;
-      case KernelType::ib3: return 2.8;
-      case KernelType::ib6: return 2.8;
-      case KernelType::bspline4: return 2.8;
+      case KernelType::ib3: return 2.4;
+      case KernelType::ib6: return 3.1;
+      case KernelType::bspline4: return 2.4;
     }
   }
   switch (kernel) {
@@ -49,11 +79,18 @@ double inertial_constant(KernelType kernel, SpringKind kind) {
   return 1.0;
 }
 
-// From the most viscous runs (dt_max >> rho h^2 / mu), rounded down.
+// From the most viscous runs (dt_max >> rho h^2 / mu), rounded down. A tether gains far
+// less from viscosity than mu h / s promises (measured: dt_max / (mu h / s) = 0.018 at
+// mu = 1e4 Pa s), so no viscous credit is given to tethers.
 double viscous_constant(KernelType kernel, SpringKind kind) {
-  (void)kernel;
-  (void)kind;
-  return 0.9;
+  if (kind == SpringKind::tether) return 0.0;
+  switch (kernel) {
+    case KernelType::ib4: return 0.9;
+    case KernelType::ib3: return 0.66;
+    case KernelType::ib6: return 1.0;
+    case KernelType::bspline4: return 0.7;
+  }
+  return 0.0;
 }
 
 namespace {
@@ -76,7 +113,8 @@ KindLimit limit_of(double rho, double mu, double h, KernelType kernel, SpringKin
 
 StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const StiffestSprings& springs) {
   const KindLimit seg = limit_of(rho, mu, h, kernel, SpringKind::segment, springs.segment.stiffness);
-  const KindLimit teth = limit_of(rho, mu, h, kernel, SpringKind::tether, springs.tether.stiffness);
+  const double s_tether = std::max(springs.tether.stiffness, springs.tether_cell);
+  const KindLimit teth = limit_of(rho, mu, h, kernel, SpringKind::tether, s_tether);
   StableDt e;
   const bool by_tether = teth.dt < seg.dt;
   const KindLimit& L = by_tether ? teth : seg;
@@ -89,17 +127,22 @@ StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const Sti
     e.formula = "no springs: no structural time-step limit";
     return e;
   }
-  const double s = e.limiting.stiffness;
+  const double s = by_tether ? s_tether : e.limiting.stiffness;
+  const bool cell = by_tether && springs.tether_cell > springs.tether.stiffness;
   const char* kind = by_tether ? "tether" : "segment";
+  const std::string note = cell ? fmt::format("; s = the {} tethered points of one grid cell together (the stiffest "
+                                              "single tether: {:.4g} N/m)",
+                                              springs.tether_cell_count, springs.tether.stiffness)
+                                : std::string();
   const auto k = to_string(kernel);
   e.formula =
       L.inertial >= L.viscous
           ? fmt::format("dt_s = C_s sqrt(rho h^3 / s) = {} x sqrt({:.4g} kg/m^3 x ({:.4g} m)^3 / {:.4g} N/m) = {:.4g} s "
-                        "(C_s of a {} with kernel {}; the viscous dt_v = C_v mu h / s = {:.4g} s is smaller)",
-                        inertial_constant(kernel, e.kind), rho, h, s, L.inertial, kind, k, L.viscous)
+                        "(C_s of a {} with kernel {}; the viscous dt_v = C_v mu h / s = {:.4g} s is smaller{})",
+                        inertial_constant(kernel, e.kind), rho, h, s, L.inertial, kind, k, L.viscous, note)
           : fmt::format("dt_v = C_v mu h / s = {} x {:.4g} Pa s x {:.4g} m / {:.4g} N/m = {:.4g} s (C_v of a {} "
-                        "with kernel {}; the inertial dt_s = C_s sqrt(rho h^3 / s) = {:.4g} s is smaller)",
-                        viscous_constant(kernel, e.kind), mu, h, s, L.viscous, kind, k, L.inertial);
+                        "with kernel {}; the inertial dt_s = C_s sqrt(rho h^3 / s) = {:.4g} s is smaller{})",
+                        viscous_constant(kernel, e.kind), mu, h, s, L.viscous, kind, k, L.inertial, note);
   return e;
 }
 

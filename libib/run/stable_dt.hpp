@@ -16,7 +16,11 @@
 #include "kernels/kernel_type.hpp"
 #include "network/network.hpp"
 
+#include <Eigen/Core>
+
+#include <array>
 #include <string>
+#include <vector>
 
 namespace ib {
 
@@ -28,11 +32,32 @@ struct StiffSpring {
 
 struct StiffestSprings {
   StiffSpring segment, tether;
+  // Tethered points closer than h share the fluid of a grid cell and act on it as one
+  // spring: the largest sum of tether stiffness over the tethered points in one cell of
+  // the grid [N/m] (tether_cells), and how many points it sums. The tethers' limit uses
+  // max(tether.stiffness, tether_cell) (measured: docs/stability.md, "Dense tethers").
+  double tether_cell = 0.0;
+  int tether_cell_count = 0;
 };
+
+// A tethered point in box coordinates and its tether's stiffness.
+struct TetherSite {
+  Eigen::Vector3d x;
+  double stiffness = 0.0;  // [N/m]
+};
+
+// The tethers of a network placed by X' = R X + t.
+void add_tether_sites(const fg::Network& net, const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
+                      std::vector<TetherSite>& sites);
+
+// Sets springs.tether_cell(_count) from the sites binned into the cells of the periodic
+// box `box` [m] with n cells per direction.
+void tether_cells(const std::vector<TetherSite>& sites, const Eigen::Vector3d& box, const std::array<int, 3>& n,
+                  StiffestSprings& springs);
 
 // The stiffest segment and tether of `net`; `name` names the network in `what`.
 StiffestSprings stiffest_springs(const fg::Network& net, const std::string& name);
-// The stiffer of each kind of a and b.
+// The stiffer of each kind of a and b (tether_cell: the larger).
 StiffestSprings stiffer(const StiffestSprings& a, const StiffestSprings& b);
 
 enum class SpringKind { segment, tether };

@@ -290,9 +290,14 @@ Scene parse_scene(const json& j, const fs::path& file) {
   // "dt": "auto" needs the springs: read the networks' stiffest ones (docs/stability.md).
   const auto estimate = [&] {
     StiffestSprings springs;
-    for (const auto& st : scene.structures)
-      springs = stiffer(springs, stiffest_springs(fg::read_network(st.network), st.network.filename().string()));
+    std::vector<TetherSite> sites;
+    for (const auto& st : scene.structures) {
+      const fg::Network net = fg::read_network(st.network);
+      springs = stiffer(springs, stiffest_springs(net, st.network.filename().string()));
+      add_tether_sites(net, st.rotation, st.translate, sites);
+    }
     const auto& f = scene.fluid;
+    tether_cells(sites, f.box, f.grid, springs);
     const double h = std::min({f.box[0] / f.grid[0], f.box[1] / f.grid[1], f.box[2] / f.grid[2]});
     return stable_dt(f.density, f.viscosity, h, scene.kernel, springs);
   };

@@ -36,18 +36,35 @@ Eigen::SparseMatrix<double> coupling_traces(const Eigen::SparseMatrix<double>& K
 
 }  // namespace
 
-double structure_force_scale(const Eigen::SparseMatrix<double>& K, const Eigen::Matrix3Xd& X) {
+namespace {
+
+// The stiffest coupling of the tangent between two points and the mean distance of coupled
+// points (tethers, which couple a point to itself, do not count).
+struct Couplings {
+  double s_max = 0.0;
+  double mean_length = 0.0;
+};
+Couplings couplings(const Eigen::SparseMatrix<double>& K, const Eigen::Matrix3Xd& X) {
   const Eigen::SparseMatrix<double> T = coupling_traces(K);
-  double s_max = 0.0, length = 0.0;
+  Couplings c;
+  double length = 0.0;
   Eigen::Index pairs = 0;
   for (Eigen::Index j = 0; j < T.outerSize(); ++j)
     for (Eigen::SparseMatrix<double>::InnerIterator it(T, j); it; ++it) {
       if (it.row() >= j) continue;
-      s_max = std::max(s_max, std::abs(it.value()));
+      c.s_max = std::max(c.s_max, std::abs(it.value()));
       length += (X.col(it.row()) - X.col(j)).norm();
       ++pairs;
     }
-  return pairs > 0 ? s_max * length / static_cast<double>(pairs) : 0.0;
+  if (pairs > 0) c.mean_length = length / static_cast<double>(pairs);
+  return c;
+}
+
+}  // namespace
+
+double structure_force_scale(const Eigen::SparseMatrix<double>& K, const Eigen::Matrix3Xd& X) {
+  const Couplings c = couplings(K, X);
+  return c.s_max * c.mean_length;
 }
 
 namespace {
@@ -170,6 +187,7 @@ NewtonOutcome newton(const System& sys, Eigen::Matrix3Xd& X, double tol, int max
   constexpr int stall_window = 8;
   int damped = 0;
   double r_window = out.residual;
+  double step_limit = std::numeric_limits<double>::infinity();
   for (out.iterations = 0;; ++out.iterations) {
     if (!std::isfinite(out.residual)) return out;
     if (out.residual <= tol) {
@@ -183,12 +201,21 @@ NewtonOutcome newton(const System& sys, Eigen::Matrix3Xd& X, double tol, int max
     }
     if (out.iterations == max_iterations) return out;
     D = point_damping(K);
+    if (out.iterations == 0) {
+      const double length = couplings(K, X).mean_length;
+      if (length > 0.0) step_limit = 0.5 * length;
+    }
     bool accepted = false;
     while (!accepted) {
       A = lambda > 0.0 ? Eigen::SparseMatrix<double>(K + lambda * D) : K;
       if (solver.factorize(A) && solver.solve(as_vector(G), dx)) {
         const Eigen::Map<const Eigen::Matrix3Xd> DX(dx.data(), 3, X.cols());
-        double a = 1.0;
+        // Trust region: no point moves more than half the mean coupling length in one step.
+        // A full Newton step from a state with mechanisms (a stress-free closed membrane under
+        // pressure) can otherwise jump to a folded, inside-out equilibrium, where the follower
+        // pressure acts the other way; the line search alone does not see that.
+        const double longest = DX.colwise().norm().maxCoeff();
+        double a = longest > step_limit ? step_limit / longest : 1.0;
         for (int h = 0; h <= max_halvings && !accepted; ++h, a *= 0.5) {
           Eigen::Matrix3Xd Xn = X + a * DX;
           Eigen::Matrix3Xd Gn = sys.residual(Xn);

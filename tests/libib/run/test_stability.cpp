@@ -7,7 +7,9 @@
 // not above the initial one (a passive membrane in a viscous fluid can only lose energy).
 // The largest stable dt is found by bisection in log(dt) and compared with the estimate
 // max(dt_s, dt_v) of run/stable_dt.hpp.
-//   default: two points of the map (stable at 0.5 x the estimate, unstable at 4 x)
+//   default: two points of the map (stable at 0.5 x the estimate, unstable at 4 x), for a
+//            segment-limited and a tether-limited membrane; "dt": "auto" on a scene whose
+//            explicit dt blows up
 //   IB_SLOW_CASES: the map against spring stiffness, grid, kernel, viscosity and tethers,
 //                  printed as tables with the ratio dt_max / sqrt(rho h^3 / s_max).
 
@@ -17,13 +19,17 @@
 #include "forces/network_forces.hpp"
 #include "integrators/ib_integrator.hpp"
 #include "run/blowup_guard.hpp"
+#include "run/run_simulation.hpp"
 #include "run/stable_dt.hpp"
+#include "scene/scene.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <random>
 
 namespace {
@@ -34,7 +40,8 @@ struct Case {
   ib::KernelType kernel = ib::KernelType::ib4;
   double mu = 0.01;       // viscosity [Pa s]
   bool convection = false;
-  double tether_factor = 0.0;  // > 0: every 4th point tethered to its start, stiffness factor x s_max(segments)
+  double tether_factor = 0.0;  // > 0: every tether_stride-th point tethered to its start,
+  int tether_stride = 4;       //      stiffness tether_factor x the stiffest segment
   int steps = 300;
 };
 
@@ -45,6 +52,7 @@ struct Prepared {
   double s_max = 0.0;  // the stiffest spring (segment or tether) [N/m]
   ib::StiffestSprings springs;
   double h = 0.0;
+  double spacing = 0.0;  // mean rest length of the segments / rest_factor: the point spacing [m]
 };
 
 Prepared prepare(const Case& c) {
@@ -59,6 +67,7 @@ Prepared prepare(const Case& c) {
   double mean_rest = 0.0;
   for (const auto& g : p.net.segments) mean_rest += g.rest_length;
   mean_rest /= double(p.net.segments.size());
+  p.spacing = mean_rest / spec.rest_factor;
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (Eigen::Index k = 0; k < p.net.points.cols(); ++k)
@@ -66,9 +75,12 @@ Prepared prepare(const Case& c) {
   double s_seg = 0.0;
   for (const auto& g : p.net.segments) s_seg = std::max(s_seg, g.stiffness);
   if (c.tether_factor > 0.0)
-    for (Eigen::Index k = 0; k < p.net.points.cols(); k += 4)
+    for (Eigen::Index k = 0; k < p.net.points.cols(); k += c.tether_stride)
       p.net.tethers.push_back({k, p.net.points.col(k), c.tether_factor * s_seg});
   p.springs = ib::stiffest_springs(p.net, "membrane");
+  std::vector<ib::TetherSite> sites;
+  ib::add_tether_sites(p.net, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), sites);
+  ib::tether_cells(sites, Eigen::Vector3d::Constant(box), {c.grid, c.grid, c.grid}, p.springs);
   p.s_max = std::max(p.springs.segment.stiffness, p.springs.tether.stiffness);
   p.h = box / c.grid;
   return p;
@@ -118,6 +130,53 @@ TEST(Stability, StableBelowTheEstimateUnstableAboveIt) {
               p.s_max, p.h, spring_time(p), est.dt, est.formula.c_str());
   EXPECT_TRUE(stable(c, p, 0.5 * est.dt)) << "0.5 x the estimate";
   EXPECT_FALSE(stable(c, p, 4.0 * est.dt)) << "4 x the estimate";
+  // Tethers 10 x the stiffest segment: the tether sets the estimate.
+  Case t;
+  t.tether_factor = 10.0;
+  const Prepared q = prepare(t);
+  const auto est_t = estimate(t, q);
+  std::printf("    tethered: %s\n", est_t.formula.c_str());
+  EXPECT_EQ(est_t.kind, ib::SpringKind::tether);
+  EXPECT_TRUE(stable(t, q, 0.5 * est_t.dt)) << "0.5 x the estimate, tethers";
+  EXPECT_FALSE(stable(t, q, 4.0 * est_t.dt)) << "4 x the estimate, tethers";
+}
+
+// The stiff membrane of test_blowup_guard: its scene's dt = 1e-3 s blows up; "dt": "auto"
+// runs the same scene to the end, says what set dt, and records it in run.json.
+TEST(Stability, AutoTimeStepRunsWhereTheScenesDtBlewUp) {
+  ib::test::MembraneSpec spec;
+  spec.n = 6;
+  spec.E = 1e7;
+  const auto dir = ib::test::fresh_test_dir("auto_dt");
+  const double dt = 1e-3;
+  auto j = ib::test::membrane_scene(dir, ib::test::membrane_network(spec), 0.04, 16, dt, 0.1, 0.01);
+  ib::RunOptions opt;
+  opt.quiet = true;
+  opt.fft_planning = ib::FftPlanning::estimate;
+  opt.output_dir = dir / "explicit";
+  const auto bad = ib::run_simulation(ib::read_scene(ib::test::write_scene(dir, j)), opt);
+  std::printf("    dt = %g s: %s\n", dt, bad.failure.c_str());
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.failure.find("stable estimate"), std::string::npos) << bad.failure;
+  const auto run_bad = nlohmann::json::parse(std::ifstream(dir / "explicit" / "run.json"));
+  EXPECT_GT(run_bad["time_step"]["dt_over_estimate"].get<double>(), 1.0);
+
+  j["time"]["dt"] = "auto";
+  const auto scene = ib::read_scene(ib::test::write_scene(dir, j));
+  opt.output_dir = dir / "auto";
+  const auto good = ib::run_simulation(scene, opt);
+  std::printf("    auto: dt = %.4g s (%lld steps), %s\n", scene.time.dt, static_cast<long long>(good.steps),
+              scene.time.dt_set_by.c_str());
+  EXPECT_TRUE(good.ok) << good.failure;
+  EXPECT_EQ(good.steps, scene.time.num_steps);
+  EXPECT_LE(scene.time.dt, 0.5 * scene.time.dt_estimate);
+  const auto run = nlohmann::json::parse(std::ifstream(dir / "auto" / "run.json"));
+  const auto& ts = run["time_step"];
+  EXPECT_TRUE(ts["auto"].get<bool>());
+  EXPECT_EQ(ts["safety"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(ts["dt"].get<double>(), scene.time.dt);
+  EXPECT_NE(ts["set_by"]["spring"].get<std::string>().find("membrane.json"), std::string::npos);
+  EXPECT_EQ(run["scene"]["time"]["dt"], "auto");
 }
 
 #ifdef IB_SLOW_CASES
@@ -165,21 +224,24 @@ void row(const char* sweep, const Case& c) {
   const Limit L = largest_stable_dt(c, p, est.dt);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double tv = rho * p.h * p.h / c.mu;  // viscous time of a cell
-  std::printf("| %s | %.3g | %.4g | %d | %s | %.3g | %s | %.3g | %.4g | %.4g | %.3f | %.3f | %.3g | %.3f | %d | %.1f |\n",
-              sweep, c.E, p.s_max, c.grid, kname(c.kernel), c.mu, c.convection ? "on" : "off", c.tether_factor,
+  std::printf("| %s | %.3g | %.4g | %d | %.2f | %s | %.3g | %s | %.3g | %d | %.4g | %.3f | %.4g | %.4g | %.3f | %.3f | %.3g | %.3f | %d | %.1f |\n",
+              sweep, c.E, p.s_max, c.grid, p.spacing / p.h, kname(c.kernel), c.mu, c.convection ? "on" : "off", c.tether_factor,
+              p.springs.tether_cell_count, p.springs.tether_cell > 0 ? std::sqrt(rho * p.h * p.h * p.h / p.springs.tether_cell) : 0.0,
+              L.dt / (p.springs.tether_cell > 0 ? std::sqrt(rho * p.h * p.h * p.h / std::max(p.springs.tether_cell, p.s_max)) : ts),
               ts, L.dt, L.dt / ts, L.unstable / ts, ts / tv,
               L.dt / est.dt, L.trials, secs);
   std::fflush(stdout);
 }
 
 TEST(StabilityMap, Print) {
-  std::printf("| sweep | E [Pa] | s_max [N/m] | grid | kernel | mu [Pa s] | convection | tethers | "
+  std::printf("| sweep | E [Pa] | s_max [N/m] | grid | spacing/h | kernel | mu [Pa s] | convection | tethers | "
+              "tethers per cell | sqrt(rho h^3/s_cell) [s] | dt_max/sqrt(rho h^3/max(s, s_cell)) | "
               "sqrt(rho h^3/s) [s] | dt_max [s] | dt_max/sqrt(rho h^3/s) | dt_unstable/sqrt(.) | "
               "sqrt(rho h^3/s)/(rho h^2/mu) | dt_max/estimate | trials | seconds |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   const Case base;
   for (double E : {1e3, 1e4, 1e5, 1e6, 1e7}) { Case c = base; c.E = E; row("stiffness", c); }
-  for (int n : {16, 24, 32}) { Case c = base; c.grid = n; row("grid", c); }
+  for (int n : {12, 16, 24, 32}) { Case c = base; c.grid = n; row("grid", c); }
   for (auto k : {ib::KernelType::ib3, ib::KernelType::ib4, ib::KernelType::ib6, ib::KernelType::bspline4}) {
     for (int n : {16, 32}) { Case c = base; c.kernel = k; c.grid = n; row("kernel", c); }
   }
@@ -189,8 +251,9 @@ TEST(StabilityMap, Print) {
   for (auto k : {ib::KernelType::ib3, ib::KernelType::ib6, ib::KernelType::bspline4}) {
     Case c = base; c.kernel = k; c.tether_factor = 10.0; row("tethers", c);
   }
-  for (int n : {24, 32}) { Case c = base; c.grid = n; c.tether_factor = 10.0; row("tethers", c); }
+  for (int n : {12, 24, 32}) { Case c = base; c.grid = n; c.tether_factor = 10.0; row("tethers", c); }
   { Case c = base; c.tether_factor = 10.0; c.mu = 1e4; row("tethers", c); }
+  for (int n : {16, 32}) { Case c = base; c.grid = n; c.tether_factor = 10.0; c.tether_stride = 1; row("all tethered", c); }
   for (auto k : {ib::KernelType::ib3, ib::KernelType::ib6, ib::KernelType::bspline4}) {
     Case c = base; c.kernel = k; c.mu = 1000.0; row("viscosity", c);
   }

@@ -4,6 +4,8 @@
 #include "scene/scene.hpp"
 
 #include "network/input_error.hpp"
+#include "network/network_io.hpp"
+#include "run/stable_dt.hpp"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -222,6 +224,74 @@ TEST_F(SceneTest, WrongTypesAndRanges) {
   j = example();
   j["mode"] = "quasistatic";
   expect_error(j, "mode", "\"static-ib\"");
+}
+
+// "dt": "auto" (docs/stability.md): dt = dt_safety x the stable estimate of the stiffest
+// spring, rounded down so that output_every is a whole multiple of it.
+TEST_F(SceneTest, AutoTimeStep) {
+  fg::Network net;
+  net.points = Eigen::Matrix3Xd::Zero(3, 3);
+  net.points.row(0) << 0.0, 1e-3, 2e-3;
+  net.segments = {{0, 1, 100.0, 1e-3}, {1, 2, 400.0, 1e-3}};
+  net.tethers = {{0, Eigen::Vector3d::Zero(), 50.0}};
+  fg::write_network(dir / "nets" / "springs.json", net);
+  json j = example();
+  j["structures"][0]["network"] = "nets/springs.json";
+  j["time"] = {{"dt", "auto"}, {"end", 0.01}, {"output_every", 0.001}};
+  const auto s = parse(j);
+  const double h = 0.04 / 32;
+  const auto e = ib::stable_dt(1000.0, 1e-3, h, ib::KernelType::ib4,
+                               {{"segment", 400.0}, {"tether", 50.0}});
+  std::printf("    estimate %.4g s, dt %.4g s: %s\n", s.time.dt_estimate, s.time.dt, s.time.dt_set_by.c_str());
+  EXPECT_TRUE(s.time.dt_auto);
+  EXPECT_EQ(s.time.dt_safety, 0.5);
+  EXPECT_DOUBLE_EQ(s.time.dt_estimate, e.dt);
+  EXPECT_LE(s.time.dt, 0.5 * e.dt);
+  // Rounded down to output_every / n with n = ceil(output_every / target): above
+  // output_every / (output_every / target + 1).
+  const auto floor_of = [](double target, double span) { return target / (1.0 + target / span); };
+  EXPECT_GT(s.time.dt, floor_of(0.5 * e.dt, 0.001));
+  EXPECT_NEAR(s.time.output_every / s.time.dt, double(s.time.output_stride), 1e-9);
+  EXPECT_EQ(s.time.num_steps, 10 * s.time.output_stride);
+  // The stiffest segment (400 N/m) against the stiffest tether (50 N/m, C_s 2.8 vs 6.4):
+  // 6.4 sqrt(rho h^3 / 400) < 2.8 sqrt(rho h^3 / 50), so the segment sets it.
+  EXPECT_NE(s.time.dt_set_by.find("segment 1 (points 1-2) of springs.json"), std::string::npos) << s.time.dt_set_by;
+  EXPECT_NE(s.time.dt_set_by.find("sqrt(rho h^3 / s)"), std::string::npos) << s.time.dt_set_by;
+  // A stiffer tether takes over.
+  net.tethers[0].stiffness = 1e4;
+  fg::write_network(dir / "nets" / "springs.json", net);
+  const auto t = parse(j);
+  EXPECT_NE(t.time.dt_set_by.find("tether 0 (point 0)"), std::string::npos) << t.time.dt_set_by;
+  EXPECT_LT(t.time.dt, s.time.dt);
+  // dt_safety; the resolved scene reads back the same; without output_every, end divides.
+  j["time"]["dt_safety"] = 0.25;
+  const auto q = parse(j);
+  EXPECT_LE(q.time.dt, 0.25 * q.time.dt_estimate);
+  EXPECT_GT(q.time.dt, floor_of(0.25 * q.time.dt_estimate, 0.001));
+  const auto back = ib::parse_scene(ib::scene_to_json(q), dir / "scene.json");
+  EXPECT_TRUE(back.time.dt_auto);
+  EXPECT_DOUBLE_EQ(back.time.dt, q.time.dt);
+  EXPECT_EQ(back.time.num_steps, q.time.num_steps);
+  j["time"].erase("output_every");
+  const auto r = parse(j);
+  EXPECT_NEAR(r.time.end / r.time.dt, double(r.time.num_steps), 1e-6);
+  EXPECT_LE(r.time.dt, 0.25 * r.time.dt_estimate);
+  EXPECT_GT(r.time.dt, floor_of(0.25 * r.time.dt_estimate, 0.01));
+  // Errors: another string, dt_safety out of range or without "auto", no springs at all.
+  j["time"]["dt"] = "fast";
+  expect_error(j, "time.dt", "or \"auto\"");
+  j["time"]["dt"] = "auto";
+  j["time"]["dt_safety"] = 1.5;
+  expect_error(j, "time.dt_safety");
+  j["time"]["dt"] = 1e-5;
+  j["time"]["dt_safety"] = 0.5;
+  expect_error(j, "time.dt_safety", "only with");
+  fg::Network bare;
+  bare.points = net.points;
+  fg::write_network(dir / "nets" / "springs.json", bare);
+  j["time"].erase("dt_safety");
+  j["time"]["dt"] = "auto";
+  expect_error(j, "time.dt", "none");
 }
 
 TEST_F(SceneTest, BadGrids) {
