@@ -639,8 +639,10 @@ QuadMesh import_in_child(const std::filesystem::path& file, MeshKind kind, const
     throw std::system_error(errno, std::generic_category(), "making a pipe for the gmsh child");
   Fd answer_in(pipe_fds[0]), answer_out(pipe_fds[1]);
   // The child's stderr: a file unlinked as it is made, so nothing is left behind in any case.
-  // Without one (no writable temporary directory) the child runs without it.
-  const std::string tmp = std::filesystem::temp_directory_path().string();
+  // Without one (no usable temporary directory) the child runs without it and gmsh's messages.
+  std::error_code no_tmp;
+  std::filesystem::path tmp = std::filesystem::temp_directory_path(no_tmp);
+  if (no_tmp) tmp = "/tmp";
   Fd log(::open(tmp.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600));
   std::fflush(nullptr);  // else the child's first fflush would print the parent's buffered output again
   std::cout.flush();

@@ -2,7 +2,8 @@
 // Reading a surface mesh into a QuadMesh, whatever its kind (chosen by file extension):
 //   .msh ASCII 2.2 / 4.1 -> read_msh_ascii (msh_reader.cpp, faster than gmsh's reader)
 //   other .msh, .geo (meshed here), .step/.stp/.iges/.igs (CAD, meshed here)
-//     -> read_gmsh_mesh (gmsh_import.cpp)
+//     -> read_gmsh_mesh (gmsh_import.cpp; .geo and CAD are meshed in a child process, so
+//        that a gmsh crash becomes an InputError)
 //   anything else assimp reads (.stl, .obj, .ply, .gltf/.glb, .off, ...)
 //     -> read_assimp_mesh (assimp_import.cpp)
 // Triangles are split into quads (triangle_split.hpp) with a warning; any other element

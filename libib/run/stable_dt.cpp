@@ -64,10 +64,12 @@ void tether_cells(const std::vector<TetherSite>& sites, const Eigen::Vector3d& b
 double inertial_constant(KernelType kernel, SpringKind kind) {
   if (kind == SpringKind::tether) {
     switch (kernel) {
-      case KernelType::ib4: return 2.8;
-      case KernelType::ib3: return 2.4;
-      case KernelType::ib6: return 3.1;
-      case KernelType::bspline4: return 2.4;
+      // Against s = max(stiffest tether, tether_cell). ib4: the smallest of seven tether
+      // layouts and grids; the others: their one measured layout x 0.9, ib4's spread.
+      case KernelType::ib4: return 5.1;
+      case KernelType::ib3: return 4.3;
+      case KernelType::ib6: return 5.8;
+      case KernelType::bspline4: return 4.4;
     }
   }
   switch (kernel) {

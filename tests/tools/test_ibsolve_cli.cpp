@@ -152,6 +152,27 @@ TEST_F(IbsolveCli, BlowUpExitsOne) {
 // Mode "static" through the command line: a clamped square membrane under 16 kPa. At the
 // equilibrium the springs' forces are internal (they sum to zero), so the tethers' reaction
 // must balance the pressure's total force p sum_E A_E n_E on the deformed, rebuilt quads.
+// A dt above the stable estimate (docs/stability.md) is warned about, naming the stiffest
+// spring and the estimate; "dt": "auto" says what set the step.
+TEST_F(IbsolveCli, TimeStepWarningAndAuto) {
+  auto s = scene;  // E = 1e3 Pa membrane on 16^3: estimate 6.4 sqrt(rho h^3 / 0.256 N/m) = 0.05 s
+  s["time"] = {{"dt", 0.1}, {"end", 0.2}, {"output_every", 0.1}};
+  ib::test::write_scene(dir, s);
+  auto r = ibsolve(scene_arg() + " --fft-planning estimate", dir);
+  std::printf("    exit %d: %s", r.code, r.output.c_str());
+  for (const char* what : {"time.dt = 0.1 s is above the stable estimate", "set by the stiffest segment",
+                           "of membrane.json", "N/m", "\"dt\": \"auto\""})
+    EXPECT_NE(r.output.find(what), std::string::npos) << what;
+  s["time"] = {{"dt", "auto"}, {"end", 0.2}, {"output_every", 0.1}};
+  ib::test::write_scene(dir, s);
+  r = ibsolve(scene_arg() + " --fft-planning estimate", dir);
+  std::printf("    exit %d: %s", r.code, r.output.c_str());
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.output.find("above the stable estimate"), std::string::npos);
+  for (const char* what : {"time.dt = \"auto\": dt = ", "x the stable estimate", "set by the stiffest segment"})
+    EXPECT_NE(r.output.find(what), std::string::npos) << what;
+}
+
 TEST_F(IbsolveCli, StaticModeBalancesThePressure) {
   ib::test::QuadNet q = ib::test::build_quad_net(ib::test::square_grid(0.01, 0.01, 10, 10), 5.4e6, 1e-4);
   ib::test::clamp_boundary(q, 1e4);

@@ -122,6 +122,7 @@ bool stable(const Case& c, const Prepared& p, double dt) {
   return e <= e0;
 }
 
+#ifndef IB_SLOW_CASES  // the quick tests; test_stability_slow has only the map
 TEST(Stability, StableBelowTheEstimateUnstableAboveIt) {
   const Case c;  // ib4, 16^3, E = 1e5 Pa, mu = 0.01 Pa s
   const Prepared p = prepare(c);
@@ -179,6 +180,8 @@ TEST(Stability, AutoTimeStepRunsWhereTheScenesDtBlewUp) {
   EXPECT_EQ(run["scene"]["time"]["dt"], "auto");
 }
 
+#endif  // !IB_SLOW_CASES
+
 #ifdef IB_SLOW_CASES
 struct Limit {
   double dt = 0.0;       // largest stable dt found [s]
@@ -231,9 +234,11 @@ void row(const char* sweep, const Case& c) {
               ts, L.dt, L.dt / ts, L.unstable / ts, ts / tv,
               L.dt / est.dt, L.trials, secs);
   std::fflush(stdout);
+  // The fitted constants are the smallest measured ratios: the estimate is stable everywhere.
+  EXPECT_GE(L.dt / est.dt, 1.0) << sweep;
 }
 
-TEST(StabilityMap, Print) {
+TEST(StabilityMap, PrintsTheMapAndTheEstimateIsStableOnEveryRow) {
   std::printf("| sweep | E [Pa] | s_max [N/m] | grid | spacing/h | kernel | mu [Pa s] | convection | tethers | "
               "tethers per cell | sqrt(rho h^3/s_cell) [s] | dt_max/sqrt(rho h^3/max(s, s_cell)) | "
               "sqrt(rho h^3/s) [s] | dt_max [s] | dt_max/sqrt(rho h^3/s) | dt_unstable/sqrt(.) | "

@@ -253,8 +253,8 @@ TEST_F(SceneTest, AutoTimeStep) {
   EXPECT_GT(s.time.dt, floor_of(0.5 * e.dt, 0.001));
   EXPECT_NEAR(s.time.output_every / s.time.dt, double(s.time.output_stride), 1e-9);
   EXPECT_EQ(s.time.num_steps, 10 * s.time.output_stride);
-  // The stiffest segment (400 N/m) against the stiffest tether (50 N/m, C_s 2.8 vs 6.4):
-  // 6.4 sqrt(rho h^3 / 400) < 2.8 sqrt(rho h^3 / 50), so the segment sets it.
+  // The stiffest segment (400 N/m) against the stiffest tether (50 N/m, C_s 5.1 vs 6.4):
+  // 6.4 sqrt(rho h^3 / 400) < 5.1 sqrt(rho h^3 / 50), so the segment sets it.
   EXPECT_NE(s.time.dt_set_by.find("segment 1 (points 1-2) of springs.json"), std::string::npos) << s.time.dt_set_by;
   EXPECT_NE(s.time.dt_set_by.find("sqrt(rho h^3 / s)"), std::string::npos) << s.time.dt_set_by;
   // A stiffer tether takes over.
