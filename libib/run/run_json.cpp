@@ -29,6 +29,7 @@ json time_step_json(const Scene& scene, const SceneSetup& setup) {
     j["estimate"] = e.dt;
     j["dt_over_estimate"] = scene.time.dt / e.dt;
     j["set_by"] = {{"kind", e.kind == SpringKind::tether ? "tether" : "segment"},
+                   {"label", e.label},
                    {"spring", e.limiting.what},
                    {"stiffness", e.limiting.stiffness},
                    {"inertial", e.inertial},

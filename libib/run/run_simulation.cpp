@@ -215,11 +215,10 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
                    scene.time.dt, scene.time.dt / scene.time.dt_estimate, scene.time.dt_estimate,
                    scene.time.dt_safety, scene.time.dt_set_by);
   } else if (scene.time.dt > stable.dt) {
-    spdlog::warn("{}: time.dt = {:.4g} s is above the stable estimate {:.4g} s (x {:.3g}) set by the stiffest {}: {}, "
+    spdlog::warn("{}: time.dt = {:.4g} s is above the stable estimate {:.4g} s (x {:.3g}) set by {}: {}, "
                  "s = {:.6g} N/m ({}); the run may blow up: use a smaller dt or \"dt\": \"auto\" (docs/stability.md)",
-                 scene.file.string(), scene.time.dt, stable.dt, scene.time.dt / stable.dt,
-                 stable.kind == SpringKind::tether ? "tether" : "segment", stable.limiting.what,
-                 stable.limiting.stiffness, stable.formula);
+                 scene.file.string(), scene.time.dt, stable.dt, scene.time.dt / stable.dt, stable.label,
+                 stable.limiting.what, stable.limiting.stiffness, stable.formula);
   }
   std::vector<const ForceModel*> forces;
   if (!setup.forces.empty()) forces.push_back(&setup.forces);

@@ -48,7 +48,8 @@ SceneSetup setup_scene(const Scene& scene) {
   }
 
   std::vector<TetherSite> sites;  // placed already: identity placement
-  for (const auto& p : s.structures) add_tether_sites(p.net, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), sites);
+  for (const auto& p : s.structures)
+    add_tether_sites(p.net, p.file.filename().string(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), sites);
   tether_cells(sites, scene.fluid.box, scene.fluid.grid, s.springs);
 
   // Penalty contact between the regions of a network that share no point (leaflets that

@@ -1,10 +1,12 @@
 #include "run/stable_dt.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <tuple>
 #include <unordered_map>
 
@@ -26,36 +28,54 @@ StiffestSprings stiffest_springs(const fg::Network& net, const std::string& name
 }
 
 StiffestSprings stiffer(const StiffestSprings& a, const StiffestSprings& b) {
-  StiffestSprings s{b.segment.stiffness > a.segment.stiffness ? b.segment : a.segment,
-                    b.tether.stiffness > a.tether.stiffness ? b.tether : a.tether};
+  StiffestSprings s;
+  s.segment = b.segment.stiffness > a.segment.stiffness ? b.segment : a.segment;
+  s.tether = b.tether.stiffness > a.tether.stiffness ? b.tether : a.tether;
   const bool cell_b = b.tether_cell > a.tether_cell;
   s.tether_cell = cell_b ? b.tether_cell : a.tether_cell;
   s.tether_cell_count = cell_b ? b.tether_cell_count : a.tether_cell_count;
+  s.tether_cell_what = cell_b ? b.tether_cell_what : a.tether_cell_what;
   return s;
 }
 
-void add_tether_sites(const fg::Network& net, const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
-                      std::vector<TetherSite>& sites) {
-  for (const auto& th : net.tethers) sites.push_back({R * net.points.col(th.point) + t, th.stiffness});
+void add_tether_sites(const fg::Network& net, const std::string& name, const Eigen::Matrix3d& R,
+                      const Eigen::Vector3d& t, std::vector<TetherSite>& sites) {
+  for (const auto& th : net.tethers) sites.push_back({R * net.points.col(th.point) + t, th.stiffness, name});
 }
 
 void tether_cells(const std::vector<TetherSite>& sites, const Eigen::Vector3d& box, const std::array<int, 3>& n,
                   StiffestSprings& springs) {
-  std::unordered_map<std::int64_t, std::pair<double, int>> cells;
+  struct Cell {
+    double sum = 0.0;
+    int count = 0;
+    std::array<std::int64_t, 3> ijk{};
+    std::set<std::string> sources;
+  };
+  std::unordered_map<std::int64_t, Cell> cells;
   for (const auto& site : sites) {
+    std::array<std::int64_t, 3> ijk{};
     std::int64_t key = 0;
     for (int d = 0; d < 3; ++d) {
       const auto i = static_cast<std::int64_t>(std::floor(site.x[d] / box[d] * n[d]));
-      key = key * n[d] + ((i % n[d]) + n[d]) % n[d];  // periodic
+      ijk[std::size_t(d)] = ((i % n[d]) + n[d]) % n[d];  // periodic
+      key = key * n[d] + ijk[std::size_t(d)];
     }
-    auto& [sum, count] = cells[key];
-    sum += site.stiffness;
-    ++count;
+    Cell& c = cells[key];
+    c.sum += site.stiffness;
+    ++c.count;
+    c.ijk = ijk;
+    c.sources.insert(site.source);
   }
   springs.tether_cell = 0.0;
   springs.tether_cell_count = 0;
+  springs.tether_cell_what.clear();
   for (const auto& [key, c] : cells)
-    if (c.first > springs.tether_cell) std::tie(springs.tether_cell, springs.tether_cell_count) = c;
+    if (c.sum > springs.tether_cell) {
+      springs.tether_cell = c.sum;
+      springs.tether_cell_count = c.count;
+      springs.tether_cell_what = fmt::format("the {} tethered points in grid cell ({}, {}, {}) of {}", c.count, c.ijk[0],
+                                             c.ijk[1], c.ijk[2], fmt::join(c.sources, ", "));
+    }
 }
 
 // Measured on the prestressed cubed-sphere membrane (docs/stability.md): the largest
@@ -122,6 +142,9 @@ StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const Sti
   const KindLimit& L = by_tether ? teth : seg;
   e.kind = by_tether ? SpringKind::tether : SpringKind::segment;
   e.limiting = by_tether ? springs.tether : springs.segment;
+  const bool cell = by_tether && springs.tether_cell > springs.tether.stiffness;
+  if (cell) e.limiting = {springs.tether_cell_what, springs.tether_cell};
+  e.label = !by_tether ? "the stiffest segment" : cell ? "the densest tethers" : "the stiffest tether";
   e.dt = L.dt;
   e.inertial = L.inertial;
   e.viscous = L.viscous;
@@ -130,11 +153,10 @@ StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const Sti
     return e;
   }
   const double s = by_tether ? s_tether : e.limiting.stiffness;
-  const bool cell = by_tether && springs.tether_cell > springs.tether.stiffness;
   const char* kind = by_tether ? "tether" : "segment";
   const std::string note = cell ? fmt::format("; s = the {} tethered points of one grid cell together (the stiffest "
-                                              "single tether: {:.4g} N/m)",
-                                              springs.tether_cell_count, springs.tether.stiffness)
+                                              "single tether: {}, {:.4g} N/m)",
+                                              springs.tether_cell_count, springs.tether.what, springs.tether.stiffness)
                                 : std::string();
   const auto k = to_string(kernel);
   e.formula =

@@ -4,8 +4,10 @@
 // the stiffest spring s sets the step: a fibre point carries about a grid cell of fluid,
 // mass ~ rho h^3, and the step must resolve the period of that mass on the spring,
 //     dt_s = C_s sqrt(rho h^3 / s),
-// with C_s fitted per kernel, separately for segments (between two moving points) and
-// tethers (a point held at a fixed anchor, stiffer per N/m), from the stress test
+// with C_s fitted per kernel, separately for segments (between two moving points; s the
+// stiffest segment) and tethers (a point held at a fixed anchor; s the larger of the
+// stiffest tether and the largest sum of tether stiffness in one grid cell, since tethered
+// points closer than h move with the same fluid), from the stress test
 // tests/libib/run/test_stability.cpp. Viscosity is Crank-Nicolson (implicit) and never
 // limits the step; where the fluid damps a point within a step (dt >~ rho h^2 / mu) the
 // point relaxes like dX/dt = -s X / (c mu h) and the limit becomes the larger
@@ -38,17 +40,19 @@ struct StiffestSprings {
   // max(tether.stiffness, tether_cell) (measured: docs/stability.md, "Dense tethers").
   double tether_cell = 0.0;
   int tether_cell_count = 0;
+  std::string tether_cell_what = {};  // e.g. "the 53 tethered points in grid cell (3, 40, 61) of housing.json"
 };
 
 // A tethered point in box coordinates and its tether's stiffness.
 struct TetherSite {
   Eigen::Vector3d x;
   double stiffness = 0.0;  // [N/m]
+  std::string source = {};  // the network's name
 };
 
-// The tethers of a network placed by X' = R X + t.
-void add_tether_sites(const fg::Network& net, const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
-                      std::vector<TetherSite>& sites);
+// The tethers of a network `name` placed by X' = R X + t.
+void add_tether_sites(const fg::Network& net, const std::string& name, const Eigen::Matrix3d& R,
+                      const Eigen::Vector3d& t, std::vector<TetherSite>& sites);
 
 // Sets springs.tether_cell(_count) from the sites binned into the cells of the periodic
 // box `box` [m] with n cells per direction.
@@ -68,7 +72,8 @@ double viscous_constant(KernelType kernel, SpringKind kind);   // C_v
 
 struct StableDt {
   double dt = 0.0;         // the estimate [s]; +inf without springs
-  StiffSpring limiting;    // the spring that sets it
+  StiffSpring limiting;    // the spring that sets it (or the densest tether cell)
+  std::string label;       // "the stiffest segment", "the stiffest tether" or "the densest tethers"
   SpringKind kind = SpringKind::segment;
   double inertial = 0.0;   // its dt_s [s]
   double viscous = 0.0;    // its dt_v [s]

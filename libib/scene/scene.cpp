@@ -132,8 +132,7 @@ TimeSpec parse_time(JsonReader r, bool dt_is_string, const std::function<StableD
     if (!std::isfinite(e.dt))
       r.fail("dt", "\"auto\" estimates dt from the springs, but the scene's networks have none: give a number");
     t.dt_estimate = e.dt;
-    t.dt_set_by = fmt::format("the stiffest {}: {}, s = {:.6g} N/m; {}", e.kind == SpringKind::tether ? "tether" : "segment",
-                              e.limiting.what, e.limiting.stiffness, e.formula);
+    t.dt_set_by = fmt::format("{}: {}, s = {:.6g} N/m; {}", e.label, e.limiting.what, e.limiting.stiffness, e.formula);
     const double target = t.dt_safety * e.dt;
     t.end = r.number("end", 0.0, huge);
     // The largest dt <= target that output_every (when given, else end) is a whole multiple of.
@@ -294,7 +293,7 @@ Scene parse_scene(const json& j, const fs::path& file) {
     for (const auto& st : scene.structures) {
       const fg::Network net = fg::read_network(st.network);
       springs = stiffer(springs, stiffest_springs(net, st.network.filename().string()));
-      add_tether_sites(net, st.rotation, st.translate, sites);
+      add_tether_sites(net, st.network.filename().string(), st.rotation, st.translate, sites);
     }
     const auto& f = scene.fluid;
     tether_cells(sites, f.box, f.grid, springs);

@@ -79,7 +79,7 @@ Prepared prepare(const Case& c) {
       p.net.tethers.push_back({k, p.net.points.col(k), c.tether_factor * s_seg});
   p.springs = ib::stiffest_springs(p.net, "membrane");
   std::vector<ib::TetherSite> sites;
-  ib::add_tether_sites(p.net, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), sites);
+  ib::add_tether_sites(p.net, "membrane", Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), sites);
   ib::tether_cells(sites, Eigen::Vector3d::Constant(box), {c.grid, c.grid, c.grid}, p.springs);
   p.s_max = std::max(p.springs.segment.stiffness, p.springs.tether.stiffness);
   p.h = box / c.grid;
