@@ -2,6 +2,7 @@
 // every kind of bad input.
 
 #include "scene/scene.hpp"
+#include "scene_files.hpp"
 
 #include "network/input_error.hpp"
 #include "network/network_io.hpp"
@@ -42,22 +43,8 @@ class SceneTest : public ::testing::Test {
                   { "name": "p_out", "type": "pressure", "at": [0.002, 0.002, 0.002] } ] })");
   }
 
-  ib::Scene parse(const json& j) const {
-    const auto file = dir / "scene.json";
-    std::ofstream(file) << j.dump(2);
-    return ib::read_scene(file);
-  }
-
-  // The message of the InputError that parsing j throws ("" if none).
-  std::string error_of(const json& j) const {
-    try {
-      parse(j);
-    } catch (const fg::InputError& e) {
-      std::cout << "    message: " << e.what() << "\n";
-      return e.what();
-    }
-    return "";
-  }
+  ib::Scene parse(const json& j) const { return ib::test::parse_scene(dir, j); }
+  std::string error_of(const json& j) const { return ib::test::scene_error(dir, j); }
 
   void expect_error(const json& j, const std::string& key, const std::string& what = "") const {
     const auto msg = error_of(j);

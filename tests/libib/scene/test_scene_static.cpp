@@ -2,6 +2,7 @@
 // load_steps or first_step/max_step (not both), and the contact distance and stiffness.
 
 #include "scene/scene.hpp"
+#include "scene_files.hpp"
 
 #include "network/input_error.hpp"
 
@@ -34,21 +35,8 @@ class SceneStaticTest : public ::testing::Test {
     return j;
   }
 
-  ib::Scene parse(const json& j) const {
-    const auto file = dir / "scene.json";
-    std::ofstream(file) << j.dump(2);
-    return ib::read_scene(file);
-  }
-
-  std::string error_of(const json& j) const {
-    try {
-      parse(j);
-    } catch (const fg::InputError& e) {
-      std::cout << "    message: " << e.what() << "\n";
-      return e.what();
-    }
-    return "";
-  }
+  ib::Scene parse(const json& j) const { return ib::test::parse_scene(dir, j); }
+  std::string error_of(const json& j) const { return ib::test::scene_error(dir, j); }
 
   fs::path dir;
 };
