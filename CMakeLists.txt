@@ -10,6 +10,7 @@ option(IB_WERROR   "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(IB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(IB_BUILD_TESTS "Build the tests" ON)
 option(IB_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(IB_NATIVE "Optimise for this CPU with -march=native (opt-in, see docs/benchmarks.md)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,6 +22,13 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 # third-party code and imported targets are not affected.
 add_library(ib_warnings INTERFACE)
 target_compile_options(ib_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${IB_WERROR}>:-Werror>)
+# Every project target gets the same -march, so that Eigen's alignment of fixed-size types
+# agrees across translation units (it changes with AVX). Off by default: binaries stay
+# portable, and on AVX-512 machines GCC 12 gives false -Wmaybe-uninitialized warnings inside
+# avx512fintrin.h (with Eigen), which IB_WERROR turns into errors.
+if(IB_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(IB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
