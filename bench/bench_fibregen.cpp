@@ -5,8 +5,8 @@
 // (docs/benchmarks.md, "## fibregen (issue 3)").
 //
 //   bench_fibregen [--benchmark_filter=...] [n=1000 via FIBREGEN_BENCH_N]
-#include "build/build_network.hpp"
-#include "build/sha256.hpp"
+#include "construct/build_network.hpp"
+#include "construct/sha256.hpp"
 #include "checks/mesh_checks.hpp"
 #include "mesh/read_mesh.hpp"
 #include "network/network_io.hpp"

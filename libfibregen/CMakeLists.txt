@@ -37,12 +37,12 @@ add_library(fg_gap_check checks/gap_check.cpp)  # CGAL (and its -frounding-math)
 target_include_directories(fg_gap_check PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(fg_gap_check PUBLIC fg_network PRIVATE CGAL::CGAL ib_warnings)
 add_library(fg_fibregen
-  build/fibregen_config.cpp
-  build/build_network.cpp
-  build/chord_network.cpp
-  build/tether_network.cpp
-  build/segment_owner.cpp
-  build/sha256.cpp
+  construct/fibregen_config.cpp
+  construct/build_network.cpp
+  construct/chord_network.cpp
+  construct/tether_network.cpp
+  construct/segment_owner.cpp
+  construct/sha256.cpp
   checks/mesh_checks.cpp
   checks/network_summary.cpp
   export/ibamr_export.cpp

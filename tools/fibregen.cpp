@@ -6,8 +6,8 @@
 //            [--grid-spacing H] [--ibamr PREFIX] [--vtk FILE.vtp] [--quiet]
 //
 // Exit codes: 0 done; 1 bad input (nothing written); 2 bad command line.
-#include "build/build_network.hpp"
-#include "build/fibregen_config.hpp"
+#include "construct/build_network.hpp"
+#include "construct/fibregen_config.hpp"
 #include "checks/gap_check.hpp"
 #include "checks/mesh_checks.hpp"
 #include "checks/network_summary.hpp"

@@ -1,7 +1,7 @@
 // The only translation unit of libfibregen that includes VTK.
 #include "export/vtk_export.hpp"
 
-#include "build/segment_owner.hpp"
+#include "construct/segment_owner.hpp"
 #include "network/atomic_file.hpp"
 #include "network/input_error.hpp"
 

@@ -4,7 +4,7 @@
 #include "checks/mesh_checks.hpp"
 #include "checks/network_summary.hpp"
 
-#include "build/build_network.hpp"
+#include "construct/build_network.hpp"
 #include "network/input_error.hpp"
 #include "../mesh/test_meshes.hpp"
 

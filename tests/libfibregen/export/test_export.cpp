@@ -2,7 +2,7 @@
 #include "export/ibamr_export.hpp"
 #include "export/vtk_export.hpp"
 
-#include "build/build_network.hpp"
+#include "construct/build_network.hpp"
 #include "checks/mesh_checks.hpp"
 #include "mesh/read_mesh.hpp"
 

@@ -1,9 +1,9 @@
 #pragma once
-// Internal to build/: the state shared by the surface, chord and tether stages of
+// Internal to construct/: the state shared by the surface, chord and tether stages of
 // build_network, so that chords reuse the leaflet's edge-midpoint points and tethers find
 // every point on a group.
 
-#include "build/fibregen_config.hpp"
+#include "construct/fibregen_config.hpp"
 #include "mesh/edge_map.hpp"
 #include "mesh/quad_mesh.hpp"
 #include "network/network.hpp"

@@ -1,7 +1,7 @@
-#include "build/build_network.hpp"
+#include "construct/build_network.hpp"
 
-#include "build/network_builder.hpp"
-#include "build/sha256.hpp"
+#include "construct/network_builder.hpp"
+#include "construct/sha256.hpp"
 #include "element/quad_reconstruction.hpp"
 #include "network/input_error.hpp"
 

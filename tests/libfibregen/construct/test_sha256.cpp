@@ -1,5 +1,5 @@
 // SHA-256 against the FIPS 180-4 / NIST test vectors.
-#include "build/sha256.hpp"
+#include "construct/sha256.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "build/segment_owner.hpp"
+#include "construct/segment_owner.hpp"
 
 #include "mesh/edge_map.hpp"
 

@@ -1,9 +1,9 @@
 // Network construction (Eq. 6, chords, tethers) on small meshes with numbers worked out by
 // hand, and the invariants: per region sum s r^2 = 2 E h A; per chord sum s l^2 = E_c A_c L;
 // fibre 1 and fibre 2 of each element meet at its centre.
-#include "build/build_network.hpp"
-#include "build/fibregen_config.hpp"
-#include "build/segment_owner.hpp"
+#include "construct/build_network.hpp"
+#include "construct/fibregen_config.hpp"
+#include "construct/segment_owner.hpp"
 #include "checks/mesh_checks.hpp"
 #include "element/quad_reconstruction.hpp"
 #include "mesh/read_mesh.hpp"

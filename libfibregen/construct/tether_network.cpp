@@ -5,7 +5,7 @@
 // edge midpoints, chord points) and at its nodes (chord ends); on a physical point, the
 // point there (a papillary point); on a surface, all its element points. A point on several
 // tethered groups keeps the stiffest tether.
-#include "build/network_builder.hpp"
+#include "construct/network_builder.hpp"
 
 #include <fmt/format.h>
 

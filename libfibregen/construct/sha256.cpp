@@ -1,4 +1,4 @@
-#include "build/sha256.hpp"
+#include "construct/sha256.hpp"
 
 #include "network/input_error.hpp"
 

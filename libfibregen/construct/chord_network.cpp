@@ -11,7 +11,7 @@
 // centres), so the chord joins the leaflet's midpoint chain directly. Consecutive points are
 // joined by segments of stiffness E_c A_c / l_seg and rest length l_seg; then
 // sum s l^2 = E_c A_c L with L the length of the chord's polyline.
-#include "build/network_builder.hpp"
+#include "construct/network_builder.hpp"
 
 #include "network/input_error.hpp"
 

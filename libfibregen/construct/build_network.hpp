@@ -4,11 +4,11 @@
 //    neighbours) and the centre c; four segments a1-c, c-a3, b1-c, c-b3 with stiffness
 //    s = 2 E h A_E / l^2 and rest length l/2, l = |a3 - a1| (resp. |b3 - b1|) the whole
 //    fibre; the element table with A_E and (alpha, beta, gamma) of Eq. 7.
-//  - chords: physical curves matching the config's chord keys (build/chord_network.cpp);
-//  - tethers: every network point on a tethered group (build/tether_network.cpp).
+//  - chords: physical curves matching the config's chord keys (construct/chord_network.cpp);
+//  - tethers: every network point on a tethered group (construct/tether_network.cpp).
 // The mesh must have passed check_and_repair_mesh (no degenerate or non-manifold elements).
 
-#include "build/fibregen_config.hpp"
+#include "construct/fibregen_config.hpp"
 #include "mesh/quad_mesh.hpp"
 #include "network/network.hpp"
 

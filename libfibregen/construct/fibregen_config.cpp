@@ -1,4 +1,4 @@
-#include "build/fibregen_config.hpp"
+#include "construct/fibregen_config.hpp"
 
 #include "network/input_error.hpp"
 
