@@ -138,14 +138,15 @@ GuardSample sample_of(const IbState& s, IbIntegrator& integ, double dt) {
 std::string blowup_message(const GuardSample& g, const std::string& what, const SceneSetup& setup,
                            const Scene& scene, const Grid& grid, const std::string& checkpoint) {
   std::string msg = fmt::format("blow-up at step {}, t = {:.6g} s: {}", g.step, g.time, what);
-  if (setup.stiffest.stiffness > 0.0) {
+  const StiffSpring& stiffest = stiffest_spring(setup.springs);
+  if (stiffest.stiffness > 0.0) {
     // An IB point moves with about a grid cell of fluid; a spring s on that mass has the
     // period 2 pi sqrt(m / s), which an explicit step must resolve (an estimate only).
     const double h = std::min({grid.h(0), grid.h(1), grid.h(2)});
-    const double t_spring = std::sqrt(scene.fluid.density * h * h * h / setup.stiffest.stiffness);
+    const double t_spring = std::sqrt(scene.fluid.density * h * h * h / stiffest.stiffness);
     msg += fmt::format(". The stiffest spring is {} with stiffness {:.4g} N/m; its time scale "
                        "sqrt(rho h^3 / s) = {:.3g} s against dt = {:.3g} s",
-                       setup.stiffest.what, setup.stiffest.stiffness, t_spring, scene.time.dt);
+                       stiffest.what, stiffest.stiffness, t_spring, scene.time.dt);
     const StableDt e = stable_dt_of(scene, setup);
     if (std::isfinite(e.dt))
       msg += fmt::format("; the stable estimate is {:.3g} s (set by {}; docs/stability.md): try dt <= {:.3g} s "

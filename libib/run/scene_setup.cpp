@@ -33,24 +33,10 @@ SceneSetup setup_scene(const Scene& scene) {
     const Placement at{p.offset, Eigen::Vector3d::Zero()};
     s.forces.add(make_springs(p.net, at));
     s.forces.add(make_tethers(p.net, at));
-    const auto name = p.file.filename().string();
-    s.springs = stiffer(s.springs, stiffest_springs(p.net, name));
-    for (std::size_t k = 0; k < p.net.segments.size(); ++k) {
-      const auto& g = p.net.segments[k];
-      if (g.stiffness > s.stiffest.stiffness)
-        s.stiffest = {fmt::format("segment {} (points {}-{}) of {}", k, g.i, g.j, name), g.stiffness};
-    }
-    for (std::size_t k = 0; k < p.net.tethers.size(); ++k) {
-      const auto& t = p.net.tethers[k];
-      if (t.stiffness > s.stiffest.stiffness)
-        s.stiffest = {fmt::format("tether {} (point {}) of {}", k, t.point, name), t.stiffness};
-    }
   }
-
-  std::vector<TetherSite> sites;  // placed already: identity placement
-  for (const auto& p : s.structures)
-    add_tether_sites(p.net, p.file.filename().string(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), sites);
-  tether_cells(sites, scene.fluid.box, scene.fluid.grid, s.springs);
+  std::vector<PlacedNetworkRef> placed;  // placed already: identity placement
+  for (const auto& p : s.structures) placed.push_back({&p.net, p.file.filename().string()});
+  s.springs = scene_springs(placed, scene.fluid.box, scene.fluid.grid);
 
   // Penalty contact between the regions of a network that share no point (leaflets that
   // coapt must not pass through each other; issue 7).

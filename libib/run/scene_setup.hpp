@@ -22,18 +22,11 @@ struct PlacedStructure {
   fg::Index offset = 0;    // index of its first point in the scene's point array
 };
 
-// The stiffest spring of the scene (segments and tethers), for the blow-up message.
-struct StiffestSpring {
-  std::string what;        // e.g. "segment 12 (points 40-41) of sphere.json"
-  double stiffness = 0.0;  // [N/m]
-};
-
 struct SceneSetup {
   std::vector<PlacedStructure> structures;
   Eigen::Matrix3Xd X;  // all points, 3 x #points [m]
   ForceSum forces;
-  StiffestSpring stiffest;
-  StiffestSprings springs;  // the stiffest segment and tether, for the stable dt (run/stable_dt.hpp)
+  StiffestSprings springs;  // the stiffest segment and tether: stable dt and blow-up message (run/stable_dt.hpp)
 };
 
 // Reads the networks (fg::read_network) and builds the force models. Throws

@@ -27,6 +27,10 @@ StiffestSprings stiffest_springs(const fg::Network& net, const std::string& name
   return s;
 }
 
+const StiffSpring& stiffest_spring(const StiffestSprings& springs) {
+  return springs.tether.stiffness > springs.segment.stiffness ? springs.tether : springs.segment;
+}
+
 StiffestSprings stiffer(const StiffestSprings& a, const StiffestSprings& b) {
   StiffestSprings s;
   s.segment = b.segment.stiffness > a.segment.stiffness ? b.segment : a.segment;
@@ -76,6 +80,18 @@ void tether_cells(const std::vector<TetherSite>& sites, const Eigen::Vector3d& b
       springs.tether_cell_what = fmt::format("the {} tethered points in grid cell ({}, {}, {}) of {}", c.count, c.ijk[0],
                                              c.ijk[1], c.ijk[2], fmt::join(c.sources, ", "));
     }
+}
+
+StiffestSprings scene_springs(const std::vector<PlacedNetworkRef>& networks, const Eigen::Vector3d& box,
+                              const std::array<int, 3>& n) {
+  StiffestSprings springs;
+  std::vector<TetherSite> sites;
+  for (const auto& p : networks) {
+    springs = stiffer(springs, stiffest_springs(*p.net, p.name));
+    add_tether_sites(*p.net, p.name, p.R, p.t, sites);
+  }
+  tether_cells(sites, box, n, springs);
+  return springs;
 }
 
 // Measured on the prestressed cubed-sphere membrane (docs/stability.md): the largest

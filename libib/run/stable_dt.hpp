@@ -59,6 +59,21 @@ void add_tether_sites(const fg::Network& net, const std::string& name, const Eig
 void tether_cells(const std::vector<TetherSite>& sites, const Eigen::Vector3d& box, const std::array<int, 3>& n,
                   StiffestSprings& springs);
 
+// A network as a scene places it, X' = R X + t (R = I, t = 0 for one placed already).
+struct PlacedNetworkRef {
+  const fg::Network* net;
+  std::string name;  // names it in messages
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+};
+
+// The stiffest springs of a scene's networks, tether cells binned on its grid.
+StiffestSprings scene_springs(const std::vector<PlacedNetworkRef>& networks, const Eigen::Vector3d& box,
+                              const std::array<int, 3>& n);
+
+// The stiffer of the two kinds (a segment on a tie), for messages.
+const StiffSpring& stiffest_spring(const StiffestSprings& springs);
+
 // The stiffest segment and tether of `net`; `name` names the network in `what`.
 StiffestSprings stiffest_springs(const fg::Network& net, const std::string& name);
 // The stiffer of each kind of a and b (tether_cell: the larger).

@@ -288,15 +288,15 @@ Scene parse_scene(const json& j, const fs::path& file) {
   scene.kernel = enum_choice(r, "kernel", kernel_names, KernelType::ib4);
   // "dt": "auto" needs the springs: read the networks' stiffest ones (docs/stability.md).
   const auto estimate = [&] {
-    StiffestSprings springs;
-    std::vector<TetherSite> sites;
+    std::vector<fg::Network> nets;
+    nets.reserve(scene.structures.size());
+    std::vector<PlacedNetworkRef> placed;
     for (const auto& st : scene.structures) {
-      const fg::Network net = fg::read_network(st.network);
-      springs = stiffer(springs, stiffest_springs(net, st.network.filename().string()));
-      add_tether_sites(net, st.network.filename().string(), st.rotation, st.translate, sites);
+      nets.push_back(fg::read_network(st.network));
+      placed.push_back({&nets.back(), st.network.filename().string(), st.rotation, st.translate});
     }
     const auto& f = scene.fluid;
-    tether_cells(sites, f.box, f.grid, springs);
+    const StiffestSprings springs = scene_springs(placed, f.box, f.grid);
     const double h = std::min({f.box[0] / f.grid[0], f.box[1] / f.grid[1], f.box[2] / f.grid[2]});
     return stable_dt(f.density, f.viscosity, h, scene.kernel, springs);
   };
