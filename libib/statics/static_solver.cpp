@@ -34,10 +34,6 @@ Eigen::SparseMatrix<double> coupling_traces(const Eigen::SparseMatrix<double>& K
   return T;
 }
 
-}  // namespace
-
-namespace {
-
 // The stiffest coupling of the tangent between two points and the mean distance of coupled
 // points (tethers, which couple a point to itself, do not count).
 struct Couplings {
