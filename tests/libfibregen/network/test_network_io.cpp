@@ -5,6 +5,7 @@
 #include "network/network_io.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -158,7 +159,8 @@ std::vector<double> awkward_doubles() {
 
 Network awkward_network() {
   Network net = [] {
-    const fs::path tmp = fs::temp_directory_path() / "fg_network_io_example.json";
+    // One file per process: ctest -j runs this binary's tests in parallel processes.
+    const fs::path tmp = fs::temp_directory_path() / ("fg_network_io_example_" + std::to_string(::getpid()) + ".json");
     write_text(tmp, example_network().dump());
     Network n = read_network(tmp);
     fs::remove(tmp);

@@ -19,7 +19,10 @@ namespace {
 class FlowSceneTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::path(IB_BINARY_DIR) / "test_flow_scene_files";
+    // A folder per test: ctest -j runs the tests in parallel processes.
+    dir = fs::path(IB_BINARY_DIR) / "test_flow_scene_files" /
+          ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir);
     fs::create_directories(dir);
     std::ofstream(dir / "valve.json") << "{}";  // parse_scene only checks that it exists
     std::ofstream(dir / "flow.csv") << "time_s,flow_l_per_min\n0,0\n0.5,12\n1.0,0\n";

@@ -5,6 +5,7 @@
 
 #include "network/input_error.hpp"
 
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -17,7 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path write(const std::string& name, const std::string& text) {
-  const auto file = fs::temp_directory_path() / name;
+  // The process id in the name: ctest -j runs this binary's tests in parallel processes.
+  const auto file = fs::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
   std::ofstream(file) << text;
   return file;
 }

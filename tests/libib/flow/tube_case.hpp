@@ -6,6 +6,7 @@
 #include "integrators/ib_integrator.hpp"
 #include "probes/section_probes.hpp"
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -16,7 +17,8 @@ namespace ib::test {
 // A waveform file with F(t) sampled at n + 1 times over one period [m^3/s].
 inline std::filesystem::path write_waveform(const std::string& name, double period, int n,
                                             const std::function<double(double)>& F) {
-  const auto file = std::filesystem::temp_directory_path() / name;
+  // The process id in the name: ctest -j runs a binary's tests in parallel processes.
+  const auto file = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
   std::ofstream out(file);
   out << "time_s,flow_m3_per_s\n";
   out.precision(17);
