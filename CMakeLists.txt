@@ -10,7 +10,8 @@ option(IB_WERROR   "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(IB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(IB_BUILD_TESTS "Build the tests" ON)
 option(IB_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
-option(IB_NATIVE "Optimise for this CPU with -march=native (opt-in, see docs/benchmarks.md)" OFF)
+set(IB_ARCH "auto" CACHE STRING
+    "Instruction set: auto (x86-64-v3 where the build machine has it), native, baseline, or an -march value")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,13 +23,23 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 # third-party code and imported targets are not affected.
 add_library(ib_warnings INTERFACE)
 target_compile_options(ib_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${IB_WERROR}>:-Werror>)
-# Every project target gets the same -march, so that Eigen's alignment of fixed-size types
-# agrees across translation units (it changes with AVX). Off by default: binaries stay
-# portable, and on AVX-512 machines GCC 12 gives false -Wmaybe-uninitialized warnings inside
-# avx512fintrin.h (with Eigen), which IB_WERROR turns into errors.
-if(IB_NATIVE)
-  add_compile_options(-march=native)
-endif()
+# The instruction set. The IB coupling loops are Eigen fixed-size array operations on rows
+# of 4 doubles: with AVX2 + FMA (x86-64-v3) one instruction does a row where SSE2 needs two,
+# and interpolation drops from 33 to 20 ns per point, the whole step by a quarter
+# (docs/benchmarks.md). "auto" takes x86-64-v3 when the build machine runs it (the binaries
+# then need such a CPU: this is a code built where it runs), else the compiler's baseline.
+# Not -march=native by default: on AVX-512 machines GCC 12 gives false -Wmaybe-uninitialized
+# warnings inside avx512fintrin.h (with Eigen), which IB_WERROR turns into errors.
+# Every project target gets the same -march, so that
+# Eigen's alignment of fixed-size types agrees across translation units.
+include(SelectArch)
+ib_select_arch("${IB_ARCH}" IB_ARCH_FLAGS)
+add_compile_options(${IB_ARCH_FLAGS})
+# No silent fusing of a*b + c into one FMA (GCC fuses by default even in ISO C++ mode
+# once FMA is available): it breaks exact discrete identities the tests check, e.g.
+# dp*ap - dm*am = 0 for a uniform flow in the skew-symmetric convection, and makes results
+# depend on the instruction set. Eigen's own kernels still use FMA explicitly.
+add_compile_options(-ffp-contract=off)
 if(IB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

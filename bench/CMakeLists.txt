@@ -25,3 +25,17 @@ add_executable(bench_forces bench_forces.cpp
 target_include_directories(bench_forces PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/libib/forces ${PROJECT_SOURCE_DIR}/tests/libib/statics)
 target_link_libraries(bench_forces PRIVATE ib::statics benchmark::benchmark ib_warnings)
+
+# Whole-case benchmarks (issue 9): bench/cases.py runs ibsolve (and gmsh + fibregen) on
+# Taylor-Green, the Laplace sphere and the clamped membrane and writes docs/benchmarks-cases.md.
+# CI runs only its --smoke variant (tiny grids, < 60 s): the script runs end to end and the
+# errors fall under refinement where they must. It writes into its own folder of the build.
+find_program(IB_BENCH_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(IB_BENCH_GMSH gmsh)
+if(IB_BUILD_TESTS AND IB_BENCH_PYTHON AND IB_BENCH_GMSH AND TARGET ibsolve AND TARGET fibregen)
+  set(_smoke_dir "${CMAKE_CURRENT_BINARY_DIR}/cases_smoke")
+  add_test(NAME bench.cases_smoke
+           COMMAND "${IB_BENCH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/cases.py" --smoke
+                   --tools "$<TARGET_FILE_DIR:ibsolve>" --out "${_smoke_dir}/out" --work "${_smoke_dir}/work")
+  set_tests_properties(bench.cases_smoke PROPERTIES LABELS "unit;bench" TIMEOUT 180)
+endif()

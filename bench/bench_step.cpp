@@ -1,5 +1,6 @@
-// Whole IB steps (IbIntegrator::step: 2 weight sets, 2 interpolations -- 1 and 1 with the
-// extrapolating predictor --, forces, 1 spread, 6 FFTs, convection) on a synthetic fibre net (bench/synthetic_fibre_net.hpp, springs of
+// Whole IB steps (IbIntegrator::step: 2 weight sets and 2 interpolations of the moving
+// points -- 1 and 1 with the extrapolating predictor --, forces, 1 spread, 6 FFTs,
+// convection) on a synthetic fibre net (bench/synthetic_fibre_net.hpp, springs of
 // ib::forces), with the time split into phases, and the step against the sum of its floors:
 // the same FFTs, spread, interpolations, weights and forces each timed alone in the same run
 // (medians of 15 repetitions). Counters are milliseconds per step.
@@ -28,15 +29,27 @@ const char* wisdom = "/tmp/ib_bench_step.wisdom";
 
 struct Case {
   Grid grid;
-  long points;
+  long points;            // moving points (the tube of springs)
+  long fixed_points = 0;  // points of a fixed wall around it (IbParams::fixed_points)
 };
 
 Case bench_case(long c) {
   switch (c) {
     case 0: return {Grid({0.064, 0.032, 0.032}, {64, 32, 32}), 5000};
     case 1: return {Grid({0.064, 0.032, 0.032}, {64, 32, 32}), 50000};
+    case 3: return {Grid({0.064, 0.032, 0.032}, {64, 32, 32}), 50000, 50000};
     default: return {Grid({0.04, 0.04, 0.04}, {128, 128, 128}), 500000};
   }
+}
+
+// A fixed wall of about n points: a synthetic tube 1.25x wider than the moving one (points
+// appended after the moving ones), so that the two never share a grid cell's stencil.
+Eigen::Matrix3Xd wall_points(long n, const Grid& grid) {
+  if (n == 0) return Eigen::Matrix3Xd(3, 0);
+  Eigen::Matrix3Xd W = bench::synthetic_tube(n, grid.L[0], grid.L[1], grid.L[2]).X;
+  const Eigen::Vector3d centre(0.0, 0.5 * grid.L[1], 0.5 * grid.L[2]);
+  for (Eigen::Index p = 0; p < W.cols(); ++p) W.block<2, 1>(1, p) = centre.tail<2>() + 1.25 * (W.block<2, 1>(1, p) - centre.tail<2>());
+  return W;
 }
 
 double process_cpu_ms() {
@@ -69,7 +82,8 @@ Timing median_ms(int reps, F&& f) {
   return {median(wall), median(cpu)};
 }
 
-// range(0): case (0: 64x32x32 + 5e3 points, 1: 64x32x32 + 5e4, 2: 128^3 + 5e5),
+// range(0): case (0: 64x32x32 + 5e3 points, 1: 64x32x32 + 5e4, 2: 128^3 + 5e5, 3: case 1
+// and a fixed wall of 5e4 points, whose weights are computed once, not every step),
 // range(1): threads, range(2): convection, range(3): predictor (0 interpolate, 1 extrapolate)
 void BM_step(benchmark::State& state) {
   const Case c = bench_case(state.range(0));
@@ -78,13 +92,17 @@ void BM_step(benchmark::State& state) {
   const auto net = bench::synthetic_tube(c.points, grid.L[0], grid.L[1], grid.L[2]);
   SpringForces springs;
   springs.append(net.segments);
+  const Eigen::Matrix3Xd wall = wall_points(c.fixed_points, grid);
+  Eigen::Matrix3Xd X0(3, net.X.cols() + wall.cols());
+  X0 << net.X, wall;
   IbParams params;
+  for (Eigen::Index p = net.X.cols(); p < X0.cols(); ++p) params.fixed_points.push_back(p);
   params.convection = state.range(2) != 0;
   params.threads = threads;
   params.predictor = Predictor(state.range(3));
   const int interpolations = params.predictor == Predictor::interpolate ? 2 : 1;
   IbIntegrator integrator(grid, params, {&springs}, wisdom);
-  IbState s = make_state(grid, net.X);
+  IbState s = make_state(grid, X0);
   const double dt = 1e-6;
   for (int n = 0; n < 2; ++n) integrator.step(s, dt);
   integrator.reset_timings();
@@ -101,6 +119,7 @@ void BM_step(benchmark::State& state) {
   state.counters["forces"] = T.forces * per;
   state.counters["rest"] = T.rest * per;
   state.counters["points"] = double(net.X.cols());
+  state.counters["fixed_points"] = double(wall.cols());
   state.counters["step_cpu"] = step_cpu;
 
   // Floors, each phase alone, same machine, same run.
@@ -113,12 +132,20 @@ void BM_step(benchmark::State& state) {
     fft.forward(u, spec);
     fft.inverse(spec, u, false);
   });
-  DeltaWeights w;
-  const Timing weights_floor = median_ms(reps, [&] { compute_weights(grid, params.kernel, s.X, pool, w); });
+  // The moving points' weights, interpolation and spread, and the fixed points' spread
+  // (their weights once, outside the floor).
+  const Eigen::Matrix3Xd X_moving = s.X.leftCols(net.X.cols());
+  DeltaWeights w, w_fixed;
+  compute_weights(grid, params.kernel, wall, pool, w_fixed);
+  const Timing weights_floor = median_ms(reps, [&] { compute_weights(grid, params.kernel, X_moving, pool, w); });
   Eigen::Matrix3Xd U, F = Eigen::Matrix3Xd::Zero(3, s.X.cols());
+  const Eigen::Matrix3Xd F_fixed = Eigen::Matrix3Xd::Zero(3, wall.cols());
   const Timing interp_floor = median_ms(reps, [&] { interpolate(w, u, pool, U); });
   std::vector<VectorField> scratch;
-  const Timing spread_floor = median_ms(reps, [&] { spread(w, U, grid, pool, f, scratch); });
+  const Timing spread_floor = median_ms(reps, [&] {
+    spread(w, U, grid, pool, f, scratch);
+    if (wall.cols() > 0) spread(w_fixed, F_fixed, grid, pool, f, scratch);
+  });
   const Timing forces_floor = median_ms(reps, [&] {
     F.setZero();
     springs.add_forces(s.X, 0.0, F);
@@ -148,6 +175,7 @@ BENCHMARK(BM_step)
     ->ArgNames({"case", "threads", "convection", "extrapolate"})
     ->Args({0, 1, 1, 0})->Args({0, 2, 1, 0})
     ->Args({1, 1, 1, 0})->Args({1, 2, 1, 0})->Args({1, 1, 0, 0})->Args({1, 1, 1, 1})->Args({1, 2, 1, 1})
+    ->Args({3, 1, 1, 0})
     ->Args({2, 1, 1, 0})->Args({2, 2, 1, 0})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 

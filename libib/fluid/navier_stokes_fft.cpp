@@ -154,6 +154,40 @@ void NavierStokesFft::advance(const VectorField& u, const VectorField& g, double
   fft_.inverse(spectral_, u_next, false);
 }
 
+void NavierStokesFft::add_forced_response(const VectorField& g, double dt, VectorField& u) {
+  const Grid& gr = grid();
+  const double a = 0.5 * dt * params_.viscosity / params_.density;
+  fft_.forward(g, spectral_);
+  const double scale = dt / double(gr.size());
+  project_spectral([&](double lambda) { return scale / (1.0 - a * lambda); });
+  fft_.inverse(spectral_, rhs_, false);
+  pool_.parallel_for(gr.size(), [&](Index begin, Index end, int) {
+    for (int d = 0; d < 3; ++d) {
+      double* o = u[d].data();
+      const double* r = rhs_[d].data();
+      for (Index c = begin; c < end; ++c) o[c] += r[c];
+    }
+  });
+}
+
+void NavierStokesFft::viscous_inverse(VectorField& g, double dt) {
+  const Grid& gr = grid();
+  const double a = 0.5 * dt * params_.viscosity / params_.density;
+  const double inv_n = 1.0 / double(gr.size());
+  fft_.forward(g, spectral_);
+  const auto [nx, ny, nz] = range_.n;
+  pool_.parallel_for(Index(ny) * nz, [&](Index begin, Index end, int) {
+    for (Index row = begin; row < end; ++row) {
+      const double lyz = lambda_[1][std::size_t(row % ny)] + lambda_[2][std::size_t(row / ny)];
+      for (int i = 0; i < nx; ++i) {
+        const double f = inv_n / (1.0 - a * (lambda_[0][std::size_t(i)] + lyz));
+        for (auto& c : spectral_) c[std::size_t(row * nx + i)] *= f;
+      }
+    }
+  });
+  fft_.inverse(spectral_, g, false);
+}
+
 void NavierStokesFft::project(VectorField& u) {
   fft_.forward(u, spectral_);
   const double inv_n = 1.0 / double(grid().size());

@@ -54,6 +54,14 @@ class NavierStokesFft {
   // u_next = P (I - a L)^{-1} [(I + a L) u + dt g]  (u_next must not alias u or g).
   void advance(const VectorField& u, const VectorField& g, double dt, VectorField& u_next);
 
+  // u <- u + P (I - a L)^{-1} dt g: the response of advance() to a further force g added
+  // to its right-hand side (advance is linear in g), e.g. a direct-forcing correction
+  // computed from advance's result. Same a = dt mu / (2 rho) as advance.
+  void add_forced_response(const VectorField& g, double dt, VectorField& u);
+
+  // g <- (I - a L)^{-1} g, no projection (a = dt mu / (2 rho), as in advance).
+  void viscous_inverse(VectorField& g, double dt);
+
   // u <- P u.
   void project(VectorField& u);
 

@@ -42,9 +42,34 @@ std::vector<std::pair<fg::Index, fg::Index>> ContactPenalty::pairs(const Eigen::
   return out;
 }
 
+namespace {
+
+// The smooth law on the pair (p, q), v = X_q - X_p, r = |v| < d: the force on p is h(r) v/r
+// with h = -k (d - r)^2 / d (repulsive), and dF_p/dX_q = h' e e^T + (h / r)(I - e e^T),
+// h' = 2 k (d - r) / d, e = v / r (the spring kernel's block for a general central force).
+Eigen::Vector3d smooth_force(const Eigen::Vector3d& v, double k, double d) {
+  const double r = v.norm();
+  if (r == 0.0 || r >= d) return Eigen::Vector3d::Zero();
+  return (-k * (d - r) * (d - r) / (d * r)) * v;
+}
+
+Eigen::Matrix3d smooth_stiffness(const Eigen::Vector3d& v, double k, double d) {
+  const double r = v.norm();
+  if (r == 0.0 || r >= d) return Eigen::Matrix3d::Zero();
+  const Eigen::Vector3d e = v / r;
+  const double h = -k * (d - r) * (d - r) / d, dh = 2.0 * k * (d - r) / d;
+  const Eigen::Matrix3d ee = e * e.transpose();
+  return dh * ee + (h / r) * (Eigen::Matrix3d::Identity() - ee);
+}
+
+}  // namespace
+
 void ContactPenalty::add_forces(const Eigen::Matrix3Xd& X, double /*t*/, Eigen::Matrix3Xd& F) const {
+  const bool smooth = params_.law == ContactLaw::smooth;
   for (const auto& [p, q] : pairs(X)) {
-    const Eigen::Vector3d f = spring_force(X.col(q) - X.col(p), params_.stiffness, params_.distance);
+    const Eigen::Vector3d v = X.col(q) - X.col(p);
+    const Eigen::Vector3d f = smooth ? smooth_force(v, params_.stiffness, params_.distance)
+                                     : spring_force(v, params_.stiffness, params_.distance);
     F.col(p) += f;
     F.col(q) -= f;
   }
@@ -52,15 +77,27 @@ void ContactPenalty::add_forces(const Eigen::Matrix3Xd& X, double /*t*/, Eigen::
 
 double ContactPenalty::energy(const Eigen::Matrix3Xd& X, double /*t*/) const {
   double e = 0.0;
-  for (const auto& [p, q] : pairs(X))
-    e += spring_energy(X.col(q) - X.col(p), params_.stiffness, params_.distance);
+  const double d = params_.distance;
+  for (const auto& [p, q] : pairs(X)) {
+    const Eigen::Vector3d v = X.col(q) - X.col(p);
+    if (params_.law == ContactLaw::smooth) {
+      const double r = v.norm();
+      if (r < d) e += params_.stiffness * (d - r) * (d - r) * (d - r) / (3.0 * d);
+    } else {
+      e += spring_energy(v, params_.stiffness, d);
+    }
+  }
   return e;
 }
 
 bool ContactPenalty::add_tangent(const Eigen::Matrix3Xd& X, double /*t*/,
                                  std::vector<Eigen::Triplet<double>>& K) const {
-  for (const auto& [p, q] : pairs(X))
-    add_pair_tangent(p, q, spring_stiffness(X.col(q) - X.col(p), params_.stiffness, params_.distance), K);
+  const bool smooth = params_.law == ContactLaw::smooth;
+  for (const auto& [p, q] : pairs(X)) {
+    const Eigen::Vector3d v = X.col(q) - X.col(p);
+    add_pair_tangent(p, q, smooth ? smooth_stiffness(v, params_.stiffness, params_.distance)
+                                  : spring_stiffness(v, params_.stiffness, params_.distance), K);
+  }
   return true;
 }
 

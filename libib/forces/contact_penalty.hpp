@@ -6,6 +6,13 @@
 // i.e. the spring law of spring_kernel.hpp, active only in compression. The force is
 // continuous at r = d; the tangent jumps there (Newton's line search copes).
 //
+// The "smooth" law (ContactLaw::smooth) repels with k (d - r)^2 / d instead, energy
+// k (d - r)^3 / (3 d): the same stiffness scale (k at r = d/2, 2k at r = 0), but force AND
+// tangent vanish at r = d, so a pair entering or leaving contact changes the tangent
+// continuously. With hundreds of coapting pairs near r = d (a closed valve) the linear law's
+// tangent jump makes Newton chatter between pair sets; the static valves converge with the
+// smooth law (docs/validation.md, "Static valves at 16 kPa").
+//
 // Point-to-point contact holds surfaces apart only if d is at least about the spacing of
 // their fibre points (otherwise a point can slip between two of the other surface): choose
 // d >= ~1.5 x the point spacing. Pairs are found with a uniform-grid hash of cell d.
@@ -20,9 +27,12 @@
 
 namespace ib {
 
+enum class ContactLaw { linear, smooth };  // k (d - r), or k (d - r)^2 / d (above)
+
 struct ContactParams {
   double distance = 0.0;   // contact distance d [m]
   double stiffness = 0.0;  // penalty k [N/m]
+  ContactLaw law = ContactLaw::linear;
 };
 
 class ContactPenalty final : public ForceModel {

@@ -47,4 +47,22 @@ Eigen::Matrix3Xd placed_points(const fg::Network& net, const Placement& at) {
   return net.points.colwise() + at.translate;
 }
 
+std::vector<fg::Index> apply_hold(fg::Network& net, Hold hold) {
+  std::vector<fg::Index> held;
+  if (hold == Hold::none) return held;
+  std::vector<char> is_held(std::size_t(net.num_points()), hold == Hold::all ? 1 : 0);
+  for (const auto& t : net.tethers) {
+    is_held[std::size_t(t.point)] = 1;
+    net.points.col(t.point) = t.anchor;
+  }
+  net.tethers.clear();
+  if (hold == Hold::all)
+    std::erase_if(net.segments, [&](const fg::Segment& g) {
+      return is_held[std::size_t(g.i)] && is_held[std::size_t(g.j)];
+    });
+  for (fg::Index p = 0; p < net.num_points(); ++p)
+    if (is_held[std::size_t(p)]) held.push_back(p);
+  return held;
+}
+
 }  // namespace ib

@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace ib {
 
@@ -30,6 +31,18 @@ std::unique_ptr<TetherForces> make_tethers(const fg::Network& net, const Placeme
 std::unique_ptr<PressureLoad> make_pressure_load(const fg::Network& net, const std::string& region,
                                                  const PressureRamp& ramp, PressureSide side,
                                                  PressureSplit split, const Placement& at = {});
+
+// Which points of a structure are held in place by direct forcing (IbParams::direct_forcing,
+// scene key structures[i].hold) instead of by springs:
+//   none      none (the default)
+//   tethered  the tethered points, at their anchors: their tethers are removed
+//   all       every point (a rigid wall, e.g. a valve housing): its tethers are removed,
+//             and the segments between two held points, which could never stretch
+enum class Hold { none, tethered, all };
+
+// Removes from `net` the springs that holding makes redundant (above) and returns the held
+// points (network indices, increasing). Tethered points are moved onto their anchors.
+std::vector<fg::Index> apply_hold(fg::Network& net, Hold hold);
 
 // The network's points, placed: 3 x #points [m].
 Eigen::Matrix3Xd placed_points(const fg::Network& net, const Placement& at = {});

@@ -23,6 +23,14 @@ class SpringForces final : public ForceModel {
 
   std::size_t size() const { return s_.size(); }
 
+  // Tension-only springs (mode "static", scene key static.tension_only): a compressed spring
+  // exerts no force and adds no stiffness. A fibre path with no bending stiffness cannot
+  // carry compression in equilibrium (it buckles at the point spacing: the tangent of a
+  // compressed chain is indefinite), so the static solve seeks the relaxed, wrinkle-free
+  // equilibrium of tension field theory. Off by default: the dynamics keep Eq. 6's springs.
+  void set_tension_only(bool on) { tension_only_ = on; }
+  bool tension_only() const { return tension_only_; }
+
   void add_forces(const Eigen::Matrix3Xd& X, double t, Eigen::Matrix3Xd& F) const override;
   double energy(const Eigen::Matrix3Xd& X, double t) const override;
   bool add_tangent(const Eigen::Matrix3Xd& X, double t,
@@ -32,6 +40,7 @@ class SpringForces final : public ForceModel {
  private:
   std::vector<fg::Index> i_, j_;   // global point indices of the two ends
   std::vector<double> s_, rest_;  // stiffness [N/m], rest length [m]
+  bool tension_only_ = false;
 };
 
 }  // namespace ib

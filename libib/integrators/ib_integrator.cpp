@@ -59,6 +59,11 @@ struct IbIntegrator::Impl {
   Index split_points = -1;  // #points the split was built for
   DeltaWeights w_fixed;
   bool have_fixed_weights = false;
+  // Direct forcing (IbParams::direct_forcing): r_q = (J S 1)_q of the fixed points [1/m^3],
+  // computed with their weights, and their last no-slip forces F_q [N] (for pressure()).
+  Eigen::VectorXd fixed_overlap;
+  double overlap_dt = 0.0;  // the dt fixed_overlap was computed for (0: none)
+  Eigen::Matrix3Xd F_fixed, U_fixed;
 
   // Work arrays, kept between steps so that a step allocates nothing.
   DeltaWeights w_moving;
@@ -75,6 +80,7 @@ struct IbIntegrator::Impl {
   }
 
   bool all_move() const { return fixed.empty(); }
+  bool holds_fixed() const { return params.direct_forcing && !fixed.empty(); }
 
   void prepare_split(const Eigen::Matrix3Xd& X) {
     if (split_points == X.cols()) return;
@@ -113,6 +119,49 @@ struct IbIntegrator::Impl {
     gather(X, fixed, X_gather);
     compute_weights(grid, params.kernel, X_gather, pool, w_fixed);
     have_fixed_weights = true;
+    overlap_dt = 0.0;
+    if (params.direct_forcing) F_fixed.setZero(3, Index(fixed.size()));
+  }
+
+  // r = J (I - aL)^{-1} S 1 at the fixed points for the step dt: a unit force on every
+  // fixed point, spread (the 1/(hx hy hz) included), diffused by the implicit viscosity of
+  // one step and interpolated back. Why this gain: M = J P (I-aL)^{-1} S (the velocity
+  // the forces F give at the fixed points, per dt/rho) is symmetric positive semidefinite
+  // and, since the projector P <= I commutes with (I-aL)^{-1}, M <= J (I-aL)^{-1} S, whose
+  // entries are >= 0 (the kernels and (I-aL)^{-1} are) and whose row sums are r. So the
+  // eigenvalues of diag(r)^{-1} M lie in [0, 1] (Gershgorin), and the correction
+  // slip <- (I - diag(r)^{-1} M) slip never amplifies it: stable for any dt and density
+  // of fixed points. Recomputed only when dt changes. Uses f, free after the fluid step.
+  void update_overlap(double dt) {
+    if (dt == overlap_dt) return;
+    f.fill(0.0);
+    spread(w_fixed, Eigen::Matrix3Xd::Ones(3, Index(fixed.size())), grid, pool, f, spread_scratch);
+    fluid.viscous_inverse(f, dt);
+    Eigen::Matrix3Xd r;
+    ib::interpolate(w_fixed, f, pool, r);
+    fixed_overlap = r.row(0).transpose();
+    overlap_dt = dt;
+  }
+
+  // Direct forcing on u_next = u^{n+1} (IbParams::direct_forcing): F_q = -(rho/dt) U_q / r_q
+  // at the fixed points, and u_next += P (I - aL)^{-1} dt S F / rho, repeated
+  // direct_forcing_iterations times (F_fixed: their sum).
+  void hold_fixed_points(double dt) {
+    const auto start = Clock::now();
+    const double fft_before = fluid.fft_seconds();
+    update_overlap(dt);
+    const double rho = params.density;
+    F_fixed.setZero(3, Index(fixed.size()));
+    for (int it = 0; it < std::max(1, params.direct_forcing_iterations); ++it) {
+      ib::interpolate(w_fixed, u_next, pool, U_fixed);
+      for (Index q = 0; q < U_fixed.cols(); ++q) U_fixed.col(q) *= -rho / (dt * fixed_overlap[q]);
+      F_fixed += U_fixed;
+      f.fill(0.0);
+      F_gather = U_fixed / rho;
+      spread(w_fixed, F_gather, grid, pool, f, spread_scratch);
+      fluid.add_forced_response(f, dt, u_next);
+    }
+    times.direct_forcing += seconds_since(start) - (fluid.fft_seconds() - fft_before);
   }
 
   // U = J u at the moving points (3 x #moving).
@@ -151,9 +200,11 @@ struct IbIntegrator::Impl {
         gather(F, moving, F_gather);
         F_gather *= inv_rho;
         spread(w_move, F_gather, grid, pool, f, spread_scratch);
-        gather(F, fixed, F_gather);
-        F_gather *= inv_rho;
-        spread(w_fixed, F_gather, grid, pool, f, spread_scratch);
+        if (!holds_fixed()) {  // held points' model forces go to the ground (IbParams)
+          gather(F, fixed, F_gather);
+          F_gather *= inv_rho;
+          spread(w_fixed, F_gather, grid, pool, f, spread_scratch);
+        }
       }
     }
     if (body_force) {
@@ -215,6 +266,7 @@ void IbIntegrator::step(IbState& s, double dt) {
   // g = f / rho - (3/2 N(u^n) - 1/2 N(u^{n-1}));  u^{n+1} = P (I - aL)^{-1} [(I + aL) u^n + dt g]
   if (m.params.convection) m.subtract_convection(s.u, s.convection_prev);
   m.fluid.advance(s.u, m.f, dt, m.u_next);
+  if (m.holds_fixed()) m.hold_fixed_points(dt);
 
   // X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1}) / 2
   std::swap(s.u, m.u_next);  // s.u = u^{n+1}, u_next = u^n
@@ -236,7 +288,7 @@ void IbIntegrator::step(IbState& s, double dt) {
   m.times.total += seconds_since(start);
   ++m.times.steps;
   const PhaseTimes& T = m.times;
-  m.times.rest = T.total - T.fft - T.spread - T.interpolate - T.weights - T.forces;
+  m.times.rest = T.total - T.fft - T.spread - T.interpolate - T.weights - T.forces - T.direct_forcing;
 }
 
 ScalarField IbIntegrator::pressure(const IbState& s) {
@@ -246,6 +298,10 @@ ScalarField IbIntegrator::pressure(const IbState& s) {
   m.total_force(s.X, s.t);
   m.moving_weights(s.X, m.w_moving);
   m.spread_force(m.w_moving, s.t, s.u);
+  if (m.holds_fixed()) {  // the fixed points' last no-slip forces
+    m.F_gather = m.F_fixed / m.params.density;
+    spread(m.w_fixed, m.F_gather, m.grid, m.pool, m.f, m.spread_scratch);
+  }
   if (m.params.convection) {
     m.fluid.convection(s.u, m.N);
     for (int d = 0; d < 3; ++d)
@@ -255,6 +311,18 @@ ScalarField IbIntegrator::pressure(const IbState& s) {
   m.fluid.pressure(m.f, p);
   return p;
 }
+
+double IbIntegrator::max_fixed_point_speed(const IbState& s) {
+  Impl& m = *impl_;
+  m.prepare_split(s.X);
+  if (m.all_move()) return 0.0;
+  m.ensure_fixed_weights(s.X);
+  Eigen::Matrix3Xd U;
+  ib::interpolate(m.w_fixed, s.u, m.pool, U);
+  return U.colwise().norm().maxCoeff();
+}
+
+const Eigen::Matrix3Xd& IbIntegrator::fixed_point_forces() const { return impl_->F_fixed; }
 
 Eigen::VectorXd IbIntegrator::interpolate(const ScalarField& field, const Eigen::Matrix3Xd& at) {
   DeltaWeights w;

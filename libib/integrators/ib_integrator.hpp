@@ -48,8 +48,26 @@ struct IbParams {
   FftPlanning fft_planning = FftPlanning::measure;
   Predictor predictor = Predictor::interpolate;
   // Points whose positions never change (e.g. fixed wall points). They are not advected,
-  // their delta weights are computed once, and their forces are still spread.
+  // and their delta weights are computed once.
   std::vector<Index> fixed_points;
+  // What the fixed points do to the fluid:
+  //   false  their force-model forces are spread like any point's (a fixed point feels no
+  //          fluid: it is only a source of force);
+  //   true   direct forcing (Uhlmann 2005; issue 8): the fixed points hold the fluid at rest
+  //          there (no slip). Their model forces are not spread (a held point's tether and
+  //          spring loads go to the ground, as with an infinitely stiff tether); after the
+  //          fluid step each fixed point q gets the force that cancels the interpolated
+  //          velocity U_q of u^{n+1},  F_q = -(rho / dt) U_q / r_q,  r_q = (J (I-aL)^{-1} S 1)_q
+  //          the velocity a unit force on every fixed point gives at q per unit dt/rho
+  //          (their kernel overlap, diffused by one step's implicit viscosity; computed
+  //          once per dt); the response of the fluid to it, P (I - aL)^{-1} dt S F / rho,
+  //          is added to u^{n+1} (6 FFTs). This gain never amplifies the slip (proof at
+  //          update_overlap in the .cpp). No spring is involved, so a held point sets no
+  //          time-step limit (docs/stability.md).
+  bool direct_forcing = false;
+  // Corrections per step (multi-direct forcing, Luo et al. 2007): each one more
+  // interpolation, spread and 6 FFTs; the slip left falls with each (never grows).
+  int direct_forcing_iterations = 1;
 };
 
 // Everything that evolves. A checkpoint must store all of it (bit-identical resume).
@@ -81,6 +99,7 @@ struct PhaseTimes {
   double interpolate = 0.0;
   double weights = 0.0;      // delta-kernel weights and their spreading schedule
   double forces = 0.0;       // the force models
+  double direct_forcing = 0.0;  // the fixed points' no-slip correction, its FFTs excepted
   double rest = 0.0;         // convection, right-hand side, Fourier-space solve, point moves
   double total = 0.0;        // whole steps
   std::int64_t steps = 0;
@@ -108,6 +127,15 @@ class IbIntegrator {
   // and 3 x #points.
   Eigen::VectorXd interpolate(const ScalarField& field, const Eigen::Matrix3Xd& at);
   Eigen::Matrix3Xd interpolate(const VectorField& field, const Eigen::Matrix3Xd& at);
+
+  // The largest |J u| of the state's fluid at the fixed points [m/s]: the slip that direct
+  // forcing leaves (0 without fixed points).
+  double max_fixed_point_speed(const IbState& state);
+
+  // The direct-forcing forces of the last step on the fluid at the fixed points, 3 x
+  // #fixed in increasing point order [N] (empty without direct forcing): minus the load the
+  // fluid puts on a held wall.
+  const Eigen::Matrix3Xd& fixed_point_forces() const;
 
   double kinetic_energy(const IbState& state) const;  // rho/2 sum |u|^2 hx hy hz [J]
   double max_speed(const IbState& state) const;       // max over nodes of |u| [m/s]

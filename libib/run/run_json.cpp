@@ -70,7 +70,8 @@ json run_json(const RunInfo& info, const char* status, const RunSummary& summary
       {"driver", {{"setup", times.setup}, {"loop", times.loop}, {"guard", times.guard},
                   {"output", times.output}, {"checkpoint", times.checkpoint}}},
       {"integrator", {{"fft", phases.fft}, {"spread", phases.spread}, {"interpolate", phases.interpolate},
-                      {"weights", phases.weights}, {"forces", phases.forces}, {"rest", phases.rest},
+                      {"weights", phases.weights}, {"forces", phases.forces},
+                      {"direct_forcing", phases.direct_forcing}, {"rest", phases.rest},
                       {"total", phases.total}, {"steps", phases.steps}}}};
   return j;
 }

@@ -186,11 +186,17 @@ struct SettleCheck {
 // force on the points (u = 0 makes the viscous stress vanish and, for an open surface, the
 // pressure cannot jump across it), so the force models must balance pointwise up to what
 // the kernel cannot see: ||F||_2, and relative to the largest model's ||F_m||_2.
-std::pair<double, double> structural_residual(const ForceSum& forces, const Eigen::Matrix3Xd& X, double t) {
+// Held points (structures[i].hold) are left out: their loads go to the ground.
+std::pair<double, double> structural_residual(const ForceSum& forces, const Eigen::Matrix3Xd& X, double t,
+                                              const std::vector<fg::Index>& held) {
   if (forces.empty() || X.cols() == 0) return {0.0, 0.0};
-  const double r = total_force(forces, X, t).norm();
+  const auto free_norm = [&](Eigen::Matrix3Xd F) {
+    for (fg::Index p : held) F.col(p).setZero();
+    return F.norm();
+  };
+  const double r = free_norm(total_force(forces, X, t));
   double scale = 0.0;
-  for (const auto& m : forces.models()) scale = std::max(scale, total_force(*m, X, t).norm());
+  for (const auto& m : forces.models()) scale = std::max(scale, free_norm(total_force(*m, X, t)));
   return {r, scale > 0.0 ? r / scale : 0.0};
 }
 
@@ -208,6 +214,11 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   params.kernel = scene.kernel;
   params.threads = opt.threads;
   params.fft_planning = opt.fft_planning;
+  // Held points (structures[i].hold): fixed, and holding the fluid by direct forcing.
+  params.fixed_points.assign(setup.held_points.begin(), setup.held_points.end());
+  params.direct_forcing = !setup.held_points.empty();
+  params.direct_forcing_iterations = scene.hold_iterations;
+  params.predictor = scene.predictor;
   // What sets the step (docs/stability.md): said for "auto", warned about above the estimate.
   const StableDt stable = stable_dt_of(scene, setup);
   if (scene.time.dt_auto) {
@@ -353,7 +364,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
     times.checkpoint += seconds_since(t0);
   }
   if (settle.active) {
-    std::tie(summary.residual, summary.relative_residual) = structural_residual(setup.forces, state.X, state.t);
+    std::tie(summary.residual, summary.relative_residual) = structural_residual(setup.forces, state.X, state.t, setup.held_points);
     summary.max_speed = settle.max_speed;
     summary.max_displacement_change = settle.max_dx;
     // Not at rest by time.end: failed, but the checkpoint lets --resume go on with a larger end.
@@ -379,6 +390,10 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   times.steps = state.step - first_step;
   const char* status = !summary.ok ? "failed" : interrupted ? "interrupted" : "completed";
   json j = run_json(info, status, summary, times, integ.timings());
+  if (params.direct_forcing)
+    j["hold"] = {{"points", setup.held_points.size()},
+                 {"iterations", params.direct_forcing_iterations},
+                 {"max_slip", integ.max_fixed_point_speed(state)}};
   if (settle.active)
     j["static_ib"] = {{"converged", settle.settled},
                       {"time", state.t},

@@ -34,6 +34,8 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
   so.first_step = scene.statics.first_step;
   so.max_step = std::max(scene.statics.max_step, so.first_step);
   so.dynamic_relaxation = scene.statics.dynamic_relaxation;
+  so.method = scene.statics.method == StaticSpec::Method::ptc ? StaticMethod::ptc : StaticMethod::newton;
+  so.max_ptc_iterations = scene.statics.ptc_iterations;
 
   ResultsFolder folder(opt.output_dir, {});
   folder.write_frame(fg::Frame{0.0, 0, setup.X});

@@ -22,6 +22,7 @@ SceneSetup setup_scene(const Scene& scene) {
   for (const auto& spec : scene.structures) {
     PlacedStructure p{spec.network, fg::read_network(spec.network), offset};
     place_network(p.net, spec);
+    for (fg::Index q : apply_hold(p.net, spec.hold)) s.held_points.push_back(offset + q);
     offset += p.net.num_points();
     s.structures.push_back(std::move(p));
   }
@@ -31,7 +32,9 @@ SceneSetup setup_scene(const Scene& scene) {
   // The networks are placed already, so the builders only shift indices.
   for (const auto& p : s.structures) {
     const Placement at{p.offset, Eigen::Vector3d::Zero()};
-    s.forces.add(make_springs(p.net, at));
+    auto springs = make_springs(p.net, at);
+    if (springs && scene.mode == RunMode::statics) springs->set_tension_only(scene.statics.tension_only);
+    s.forces.add(std::move(springs));
     s.forces.add(make_tethers(p.net, at));
   }
   std::vector<PlacedNetworkRef> placed;  // placed already: identity placement
@@ -52,7 +55,7 @@ SceneSetup setup_scene(const Scene& scene) {
       std::nth_element(st.begin(), st.begin() + static_cast<std::ptrdiff_t>(st.size() / 2), st.end());
       stiffness = st[st.size() / 2];
     }
-    auto contact = make_region_contact(p.net, p.offset, ContactParams{spec.contact_distance, stiffness});
+    auto contact = make_region_contact(p.net, p.offset, ContactParams{spec.contact_distance, stiffness, spec.contact_law});
     if (!contact)
       throw fg::InputError(fmt::format("{}: structures[{}].contact: network {} has no two regions that share "
                                        "no point, so there is nothing to keep apart",

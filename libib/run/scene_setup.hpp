@@ -27,6 +27,9 @@ struct SceneSetup {
   Eigen::Matrix3Xd X;  // all points, 3 x #points [m]
   ForceSum forces;
   StiffestSprings springs;  // the stiffest segment and tether: stable dt and blow-up message (run/stable_dt.hpp)
+  // Points held by direct forcing (structures[i].hold), scene indices, increasing; their
+  // redundant springs are not in `forces` (forces/network_forces.hpp apply_hold).
+  std::vector<fg::Index> held_points;
 };
 
 // Reads the networks (fg::read_network) and builds the force models. Throws

@@ -29,6 +29,8 @@ Checkpoint checkpoint_of(const IbState& state, std::string metadata) {
   c.arrays.emplace_back("X", std::vector<double>(state.X.data(), state.X.data() + state.X.size()));
   c.arrays.emplace_back("u", pack(state.u));
   c.arrays.emplace_back("convection_prev", pack(state.convection_prev));
+  c.arrays.emplace_back("velocity_prev", std::vector<double>(state.velocity_prev.data(),
+                                                             state.velocity_prev.data() + state.velocity_prev.size()));
   return c;
 }
 
@@ -48,6 +50,11 @@ IbState state_of(const Checkpoint& c, const Grid& grid, Index num_points,
     s.convection_prev = VectorField(grid);
     unpack(c.array("convection_prev", std::size_t(3 * grid.size()), file), s.convection_prev);
   }
+  // The extrapolating predictor's U^{n-1/2} of the moving points (absent or empty otherwise;
+  // the integrator ignores one of the wrong size and interpolates instead).
+  const auto v = std::find_if(c.arrays.begin(), c.arrays.end(), [](const auto& a) { return a.first == "velocity_prev"; });
+  if (v != c.arrays.end() && !v->second.empty() && v->second.size() % 3 == 0)
+    s.velocity_prev = Eigen::Map<const Eigen::Matrix3Xd>(v->second.data(), 3, Index(v->second.size() / 3));
   return s;
 }
 

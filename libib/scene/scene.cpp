@@ -27,6 +27,10 @@ constexpr double huge = 1.0e300;
 
 // Names of the enums in the file, in the enums' order.
 const std::vector<std::string> mode_names = {"dynamic", "static", "static-ib"};
+const std::vector<std::string> contact_law_names = {"linear", "smooth"};    // ContactLaw's order
+const std::vector<std::string> static_method_names = {"newton", "ptc"};    // StaticSpec::Method's order
+const std::vector<std::string> hold_names = {"none", "tethered", "all"};  // Hold's order
+const std::vector<std::string> predictor_names = {"interpolate", "extrapolate"};  // Predictor's order
 const std::vector<std::string> kernel_names = {"ib4", "ib3", "ib6", "bspline4"};  // KernelType's order
 const std::vector<std::string> probe_names = {"pressure", "velocity"};
 const std::vector<std::string> initial_names = {"zero", "taylor-green"};
@@ -89,8 +93,10 @@ StructureSpec parse_structure(JsonReader r, const fs::path& base) {
   if (auto c = r.object("contact")) {
     s.contact_distance = c->number("distance", 1.0e-9, 1.0);
     s.contact_stiffness = c->number("stiffness", 0.0, 0.0, huge);
+    s.contact_law = enum_choice(*c, "law", contact_law_names, ContactLaw::linear);
     c->finish();
   }
+  s.hold = enum_choice(r, "hold", hold_names, Hold::none);
   r.finish();
   return s;
 }
@@ -234,6 +240,9 @@ StaticSpec parse_static(JsonReader r) {
       r.fail("max_step", fmt::format("expected at least first_step = {}, got {}", s.first_step, s.max_step));
   }
   s.dynamic_relaxation = r.boolean("dynamic_relaxation", s.dynamic_relaxation);
+  s.method = enum_choice(r, "method", static_method_names, StaticSpec::Method::newton);
+  s.ptc_iterations = static_cast<int>(r.integer("ptc_iterations", s.ptc_iterations, 1, 10000000));
+  s.tension_only = r.boolean("tension_only", s.tension_only);
   r.finish();
   return s;
 }
@@ -261,6 +270,7 @@ json vec_json(const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]})
 }  // namespace
 
 const char* to_string(RunMode m) { return mode_names[static_cast<std::size_t>(m)].c_str(); }
+const char* to_string(Hold h) { return hold_names[static_cast<std::size_t>(h)].c_str(); }
 const char* kernel_name(KernelType k) { return kernel_names[static_cast<std::size_t>(k)].c_str(); }
 const char* to_string(ProbeType t) { return probe_names[static_cast<std::size_t>(t)].c_str(); }
 const char* to_string(InitialVelocity v) { return initial_names[static_cast<std::size_t>(v)].c_str(); }
@@ -279,6 +289,14 @@ Scene parse_scene(const json& j, const fs::path& file) {
   for_each_element(r, "structures", [&](JsonReader e) {
     scene.structures.push_back(parse_structure(std::move(e), base));
   });
+  if (scene.mode == RunMode::statics)
+    for (std::size_t k = 0; k < scene.structures.size(); ++k)
+      if (scene.structures[k].hold != Hold::none)
+        r.fail(fmt::format("structures[{}].hold", k),
+               "points are held by direct forcing of the fluid, so \"hold\" needs mode \"dynamic\" or "
+               "\"static-ib\" (mode \"static\" keeps the tethers)");
+  scene.hold_iterations = int(r.integer("hold_iterations", scene.hold_iterations, 1, 100));
+  scene.predictor = enum_choice(r, "predictor", predictor_names, Predictor::interpolate);
   if (scene.mode != RunMode::dynamic && scene.structures.empty())
     r.fail("structures", fmt::format("mode \"{}\" needs at least one structure", to_string(scene.mode)));
 
@@ -293,6 +311,7 @@ Scene parse_scene(const json& j, const fs::path& file) {
     std::vector<PlacedNetworkRef> placed;
     for (const auto& st : scene.structures) {
       nets.push_back(fg::read_network(st.network));
+      apply_hold(nets.back(), st.hold);  // held points' springs set no limit
       placed.push_back({&nets.back(), st.network.filename().string(), st.rotation, st.translate});
     }
     const auto& f = scene.fluid;
@@ -365,7 +384,10 @@ json scene_to_json(const Scene& s) {
     else if (st.rotate_kind == "euler")
       e["rotate"] = {{"euler_deg", vec_json(st.euler_deg)}};
     if (st.contact_distance > 0.0)
-      e["contact"] = {{"distance", st.contact_distance}, {"stiffness", st.contact_stiffness}};
+      e["contact"] = {{"distance", st.contact_distance},
+                      {"stiffness", st.contact_stiffness},
+                      {"law", contact_law_names[static_cast<std::size_t>(st.contact_law)]}};
+    e["hold"] = to_string(st.hold);
     j["structures"].push_back(std::move(e));
   }
   j["fluid"] = {{"density", s.fluid.density},
@@ -382,6 +404,8 @@ json scene_to_json(const Scene& s) {
     j["time"]["dt_safety"] = s.time.dt_safety;
   }
   j["kernel"] = kernel_name(s.kernel);
+  j["hold_iterations"] = s.hold_iterations;
+  j["predictor"] = predictor_names[static_cast<std::size_t>(s.predictor)];
   j["probes"] = json::array();
   for (const auto& p : s.probes)
     j["probes"].push_back({{"name", p.name}, {"type", to_string(p.type)}, {"at", vec_json(p.at)}});
@@ -411,7 +435,10 @@ json scene_to_json(const Scene& s) {
                  {"max_iterations", s.statics.max_iterations},
                  {"first_step", s.statics.first_step},
                  {"max_step", s.statics.max_step},
-                 {"dynamic_relaxation", s.statics.dynamic_relaxation}};
+                 {"dynamic_relaxation", s.statics.dynamic_relaxation},
+                 {"method", static_method_names[static_cast<std::size_t>(s.statics.method)]},
+                 {"ptc_iterations", s.statics.ptc_iterations},
+                 {"tension_only", s.statics.tension_only}};
   if (s.statics.load_steps > 0) {  // read back as given: the two ways are exclusive
     j["static"].erase("first_step");
     j["static"].erase("max_step");

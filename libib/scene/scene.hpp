@@ -9,9 +9,12 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "forces/contact_penalty.hpp"  // ContactLaw
+#include "forces/network_forces.hpp"  // Hold
 #include "forces/pressure_load.hpp"  // RampShape, PressureSide, PressureSplit
 #include "kernels/kernel_type.hpp"   // KernelType
-#include "flow/flow_spec.hpp"          // FlowSpec, FlowProbeSpec (issue 7, docs/scene-format.md "## flow")
+#include "flow/flow_spec.hpp"
+#include "integrators/ib_integrator.hpp"  // Predictor          // FlowSpec, FlowProbeSpec (issue 7, docs/scene-format.md "## flow")
 
 #include <array>
 #include <cstdint>
@@ -47,6 +50,10 @@ struct StructureSpec {
   // off when contact_distance is 0. contact_stiffness 0: the median segment stiffness.
   double contact_distance = 0.0;   // [m]
   double contact_stiffness = 0.0;  // [N/m]
+  ContactLaw contact_law = ContactLaw::linear;  // contact.law: "linear" or "smooth"
+  // Points held in place by direct forcing instead of springs (forces/network_forces.hpp):
+  // "none", "tethered" or "all"; modes "dynamic" and "static-ib" only.
+  Hold hold = Hold::none;
 };
 
 struct FluidSpec {
@@ -128,6 +135,11 @@ struct StaticSpec {
   double first_step = 0.1;      // first load step, a fraction of the full load
   double max_step = 0.5;        // largest load step, a fraction of the full load
   bool dynamic_relaxation = true;  // fall back to dynamic relaxation where Newton fails
+  // "newton" (load-stepped Newton) or "ptc" (pseudo-transient continuation at the full
+  // load, statics/static_solver.hpp); ptc_iterations: its pseudo-time steps.
+  enum class Method { newton, ptc } method = Method::newton;
+  int ptc_iterations = 5000;
+  bool tension_only = false;  // springs carry no compression (forces/spring_forces.hpp)
 };
 
 // Stopping rule of the quasi-static IB analysis (mode "static-ib", Section 2.5.1 of the
@@ -156,6 +168,11 @@ struct Scene {
   StaticIbSpec static_ib;
   std::optional<FlowSpec> flow;           // the flow block (scene/flow_scene.hpp)
   std::vector<FlowProbeSpec> flow_probes;  // probes of type pressure_drop, flow_rate, orifice_area, displacement
+  // Where a step's forces are evaluated (IbParams::predictor): "interpolate" (Peskin's
+  // midpoint rule, the default) or "extrapolate" (from the last step's velocity: one weight
+  // set and one interpolation per step fewer).
+  Predictor predictor = Predictor::interpolate;
+  int hold_iterations = 2;  // direct-forcing corrections per step (IbParams::direct_forcing_iterations)
 
   bool needs_fluid() const { return mode != RunMode::statics; }
 };
@@ -178,5 +195,6 @@ const char* to_string(InitialVelocity v);
 const char* to_string(RampShape r);
 const char* to_string(PressureSide s);
 const char* to_string(PressureSplit d);
+const char* to_string(Hold h);
 
 }  // namespace ib

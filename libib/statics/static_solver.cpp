@@ -283,6 +283,68 @@ NewtonOutcome pretension_continuation(const ForceSum& forces, double t, Eigen::M
   }
 }
 
+// Pseudo-transient continuation at load t from X, updated in place (static_solver.hpp).
+NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3Xd& X, double tol,
+                               int max_iterations, LinearSolve& solver) {
+  constexpr double dtau_first = 1.0, reject_growth = 3.0, max_growth = 10.0, short_growth = 2.0;
+  NewtonOutcome out;
+  Eigen::Matrix3Xd G = total_force(forces, X, t);
+  out.residual = G.norm();
+  Eigen::SparseMatrix<double> K, A;
+  Eigen::VectorXd dx;
+  tangent_matrix(forces, X, t, K);
+  const double delta = 0.5 * couplings(K, X).mean_length;  // the largest move of a point per step
+  double dtau = dtau_first;
+  int steps = 0;  // solves, accepted or not
+  while (true) {
+    if (!std::isfinite(out.residual)) return out;
+    if (out.residual <= tol || out.residual <= roundoff_floor(K, X)) {
+      out.converged = true;
+      return out;
+    }
+    if (steps++ >= max_iterations) return out;
+    // d: the mean |diagonal| of K, a uniform drag (a point with no stiffness yet, such as a
+    // slack fibre's end, moves with the force on it).
+    double d = 0.0;
+    for (Eigen::Index k = 0; k < K.rows(); ++k) d += std::abs(K.coeff(k, k));
+    d = std::max(d / static_cast<double>(K.rows()), std::numeric_limits<double>::min());
+    Eigen::SparseMatrix<double> I(K.rows(), K.cols());
+    I.setIdentity();
+    A = K + (d / dtau) * I;
+    if (!(solver.factorize(A) && solver.solve(as_vector(G), dx))) {
+      dtau *= 0.1;
+      continue;
+    }
+    const Eigen::Map<const Eigen::Matrix3Xd> DX(dx.data(), 3, X.cols());
+    const double longest = DX.colwise().norm().maxCoeff();
+    if (!std::isfinite(longest)) {
+      dtau *= 0.1;
+      continue;
+    }
+    if (longest > delta) {  // too long a pseudo-time step: shorten it in proportion
+      dtau *= 0.5 * delta / longest;
+      continue;
+    }
+    Eigen::Matrix3Xd Xn = X + DX;
+    Eigen::Matrix3Xd Gn = total_force(forces, Xn, t);
+    const double rn = Gn.norm();
+    if (!std::isfinite(rn) || rn > reject_growth * out.residual) {
+      dtau *= 0.25;
+      continue;
+    }
+    // Switched evolution relaxation, and at least x2 while the steps are short of delta
+    // (a mechanism moving under a nearly constant residual).
+    const double ser = out.residual / std::max(rn, std::numeric_limits<double>::min());
+    const double growth = std::max(ser, std::min(short_growth, 0.5 * delta / std::max(longest, 1e-300)));
+    dtau *= std::min(growth, max_growth);
+    X = std::move(Xn);
+    G = std::move(Gn);
+    out.residual = rn;
+    ++out.iterations;
+    tangent_matrix(forces, X, t, K);
+  }
+}
+
 }  // namespace
 
 StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, const StaticOptions& o) {
@@ -298,6 +360,32 @@ StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, co
 
   LinearSolve solver(o.linear_solver);
   const double t_end = o.t_end;
+  if (o.method == StaticMethod::ptc && has_tangent) {
+    // The start at zero load (usually at rest: no iteration), then the full load at once:
+    // the pseudo time is the load path.
+    double lambda0 = 0.0;
+    const NewtonOutcome n0 = newton({forces, 0.0}, res.X, converged_below(forces, res.X, 0.0, o, f_s),
+                                    o.max_newton_iterations, solver, lambda0);
+    res.log.push_back({0.0, 0.0, n0.iterations, n0.residual, n0.converged, "newton"});
+    res.iterations += n0.iterations;
+    if (n0.converged) {
+      Eigen::Matrix3Xd X = res.X;
+      const NewtonOutcome p = pseudo_transient(forces, t_end, X, converged_below(forces, X, t_end, o, f_s),
+                                               o.max_ptc_iterations, solver);
+      res.log.push_back({t_end, t_end, p.iterations, p.residual, p.converged, "pseudo-transient"});
+      res.iterations += p.iterations;
+      if (p.converged) {
+        res.X = std::move(X);
+        res.residual = p.residual;
+        res.load_factor = 1.0;
+        res.converged = true;
+        return res;
+      }
+    }
+    res.load_factor = 0.0;
+    res.residual = total_force(forces, res.X, 0.0).norm();
+    return res;
+  }
   double t = 0.0, dt = o.first_step * t_end, dt_prev = 0.0, lambda = 0.0;
   std::optional<Eigen::Matrix3Xd> X_prev;  // the equilibrium before the last, for the predictor
 

@@ -17,6 +17,19 @@
 // and where Newton still fails at the smallest load step, dynamic relaxation (kinetic
 // damping) at that load, after which Newton resumes.
 //
+// Or (StaticMethod::ptc) pseudo-transient continuation at the full load (Kelley & Keyes
+// 1998), the implicit form of the gradient flow that the IB method's fluid provides:
+//   (D / dtau + K) dx = F,   X += dx,
+// with D = d I, d the mean |diagonal| of K (a uniform drag on every point, like the fluid's),
+// no line search and no abort on a stall: the residual may rise while a mechanism (a leaflet
+// swinging shut, a fibre net shearing) moves. dtau grows by switched evolution relaxation,
+// dtau_k+1 = dtau_k ||F_k-1|| / ||F_k||, and at least x2 while the steps are short; a step
+// that moves a point more than half the mean coupling length is redone with a shorter dtau
+// (a displacement "CFL" limit that keeps the follower pressure and the contact pairs from
+// jumping), one that triples ||F|| with dtau / 4. As ||F|| falls, dtau -> infinity and the
+// iteration becomes Newton's (quadratic convergence at the end). For structures whose start
+// is far from equilibrium through mechanisms (the valves), where load-stepped Newton stalls.
+//
 // Convergence: ||F||_2 <= tolerance * max(f_ref, f_s) + force_tolerance, with
 //  - f_ref the largest ||F_m||_2 over the force models at the current state (the size of
 //    the forces in balance: the external load and the spring forces that carry it), and
@@ -37,7 +50,11 @@
 
 namespace ib {
 
+enum class StaticMethod { newton, ptc };  // load-stepped Newton, or pseudo-transient continuation
+
 struct StaticOptions {
+  StaticMethod method = StaticMethod::newton;
+  int max_ptc_iterations = 5000;   // pseudo-time steps (ptc)
   double t_end = 1.0;              // pseudo time at which every load is at its final value [s]
   double first_step = 0.1;         // first load step, as a fraction of t_end
   double min_step = 1e-4;          // smallest load step (fraction) before dynamic relaxation

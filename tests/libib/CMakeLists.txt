@@ -21,6 +21,8 @@ ib_add_test(NAME test_static_contact SOURCES statics/test_static_contact.cpp
             LIBS ib::statics ib_test_membrane_cases)
 ib_add_test(NAME test_static_load_path SOURCES statics/test_static_load_path.cpp
             LIBS ib::statics ib_test_membrane_cases)
+ib_add_test(NAME test_static_ptc SOURCES statics/test_static_ptc.cpp
+            LIBS ib::statics ib_test_membrane_cases)
 ib_add_test(NAME test_static_refinement SOURCES statics/test_static_refinement.cpp
             LIBS ib_test_membrane_cases LABELS slow)
 # end forces and statics
@@ -53,6 +55,7 @@ ib_add_test(NAME test_spread_interpolate SOURCES coupling/test_spread_interpolat
 ib_add_test(NAME test_navier_stokes_fft SOURCES fluid/test_navier_stokes_fft.cpp LIBS ib::core fmt::fmt)
 ib_add_test(NAME test_taylor_green SOURCES fluid/test_taylor_green.cpp LIBS ib::core fmt::fmt)
 ib_add_test(NAME test_ib_integrator SOURCES integrators/test_ib_integrator.cpp LIBS ib::core fmt::fmt)
+ib_add_test(NAME test_direct_forcing SOURCES integrators/test_direct_forcing.cpp LIBS ib::core ib::forces fmt::fmt)
 
 # ---- flow driving and probes (ib::flow; issue 7) ----
 ib_add_test(NAME test_flow_forcing SOURCES flow/test_flow_forcing.cpp LIBS ib::flow)

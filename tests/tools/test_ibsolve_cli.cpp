@@ -14,6 +14,7 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -106,9 +107,57 @@ TEST_F(IbsolveCli, SceneErrorsExitOneNamingFileAndKey) {
   s = scene;
   s["loads"] = json::array({{{"type", "pressure"}, {"region", "leaflet"}, {"value", 1.0}}});
   expect_scene_error(s, "loads[0].region: no network has a region \"leaflet\"");
+  s = scene;
+  s["structures"][0]["hold"] = "some";
+  expect_scene_error(s, "structures[0].hold");
+  s = scene;
+  s["mode"] = "static";
+  s["structures"][0]["hold"] = "tethered";
+  expect_scene_error(s, "structures[0].hold: points are held by direct forcing of the fluid");
   const auto r = ibsolve(quoted(dir / "missing.json"), dir);
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find("missing.json: cannot open scene file"), std::string::npos) << r.output;
+}
+
+// structures[i].hold (issue 8): a membrane with every 4th point tethered by a stiff spring
+// blows up at a dt 5x its stable estimate; holding the tethered points by direct forcing
+// instead runs the same scene, the held points stay exactly where they are, the stable
+// estimate no longer names a tether, and run.json reports the held points and their slip.
+TEST_F(IbsolveCli, HeldTetheredPointsLiftTheTimeStepLimit) {
+  ib::test::MembraneSpec spec;
+  spec.n = 6;
+  fg::Network net = ib::test::membrane_network(spec);
+  for (fg::Index p = 0; p < net.num_points(); p += 4) net.tethers.push_back({p, net.points.col(p), 1e6});
+  auto s = ib::test::membrane_scene(dir, net, 0.04, 16, 1e-4, 5e-3, 1e-3);
+  auto r = ibsolve(scene_arg() + " --fft-planning estimate -q", dir);
+  std::printf("    tethers, exit %d: %s", r.code, r.output.c_str());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("blow-up at step"), std::string::npos) << r.output;
+
+  s["structures"][0]["hold"] = "tethered";
+  ib::test::write_scene(dir, s);
+  r = ibsolve(scene_arg() + " --fft-planning estimate -o " + quoted(dir / "held"), dir);
+  std::printf("    held, exit %d: %s", r.code, r.output.c_str());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("above the stable estimate"), std::string::npos) << r.output;
+  const auto run = json::parse(slurp(dir / "held" / "run.json"));
+  EXPECT_EQ(run["status"], "completed");
+  const std::size_t held = std::size_t((net.num_points() + 3) / 4);
+  EXPECT_EQ(run["hold"]["points"], held);
+  const double slip = run["hold"]["max_slip"];
+  std::printf("    %zu held points, max slip %.3e m/s\n", held, slip);
+  EXPECT_TRUE(std::isfinite(slip));
+  const auto frames = fg::list_frames(dir / "held");
+  ASSERT_GE(frames.size(), 2u);
+  const auto first = fg::read_frame(frames.front().path), last = fg::read_frame(frames.back().path);
+  double moved = 0.0, held_moved = 0.0;
+  for (fg::Index p = 0; p < net.num_points(); ++p) {
+    const double d = (last.points.col(p) - first.points.col(p)).norm();
+    (p % 4 == 0 ? held_moved : moved) = std::max(p % 4 == 0 ? held_moved : moved, d);
+  }
+  std::printf("    largest displacement: free points %.3e m, held points %.3e m\n", moved, held_moved);
+  EXPECT_EQ(held_moved, 0.0);
+  EXPECT_GT(moved, 0.0);
 }
 
 TEST_F(IbsolveCli, RunsIntoTheDefaultFolderAndResumes) {

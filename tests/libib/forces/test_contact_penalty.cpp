@@ -52,17 +52,45 @@ TEST(ContactPenalty, HashedPairsAreTheBruteForcePairs) {
   EXPECT_EQ(found, brute);
 }
 
-TEST(ContactPenalty, ForceEnergyAndTangentAreConsistent) {
-  const Cloud c = random_cloud(40, 0.3, 4);
-  const ib::ContactPenalty contact(c.points, c.group, partners, {0.25, 100.0});
+// Force = -dE/dX and tangent = finite differences of the force, on a cloud with > 5 pairs.
+void expect_consistent(const ib::ContactPenalty& contact, const Cloud& c, const char* label) {
   ASSERT_GT(contact.pairs(c.X).size(), 5u);
   const double ef = ib::test::force_energy_error(contact, c.X, 0.0, 1e-7);
   const double et = ib::test::tangent_error(contact, c.X, 0.0, 1e-7);
-  std::printf("contact: force vs -dE/dX %.2e, tangent vs FD %.2e\n", ef, et);
+  std::printf("%s: force vs -dE/dX %.2e, tangent vs FD %.2e\n", label, ef, et);
   EXPECT_LT(ef, 1e-6);
   EXPECT_LT(et, 1e-6);
+}
+
+TEST(ContactPenalty, ForceEnergyAndTangentAreConsistent) {
+  const Cloud c = random_cloud(40, 0.3, 4);
+  const ib::ContactPenalty contact(c.points, c.group, partners, {0.25, 100.0});
+  expect_consistent(contact, c, "contact");
   const Eigen::Matrix3Xd F = ib::total_force(contact, c.X, 0.0);
   EXPECT_LT(F.rowwise().sum().norm(), 1e-12 * F.cwiseAbs().maxCoeff());
+}
+
+// The smooth law (static valves): F = -dE/dX, tangent = FD, and force and tangent both vanish
+// at r = d (the linear law's tangent jumps there from 0 to k).
+TEST(ContactPenalty, SmoothLawIsConsistentAndC1AtTheContactDistance) {
+  const Cloud c = random_cloud(40, 0.3, 4);
+  const double d = 0.25, k = 100.0;
+  const ib::ContactPenalty contact(c.points, c.group, partners, {d, k, ib::ContactLaw::smooth});
+  expect_consistent(contact, c, "smooth contact");
+  // Two points of partner groups: force k (d - r)^2 / d, and the tangent -> 0 as r -> d.
+  Eigen::Matrix3Xd X = Eigen::Matrix3Xd::Zero(3, 2);
+  const ib::ContactPenalty pair({0, 1}, {0, 1}, partners, {d, k, ib::ContactLaw::smooth});
+  for (const double r : {0.5 * d, 0.999 * d}) {
+    X(0, 1) = r;
+    const Eigen::Matrix3Xd F = ib::total_force(pair, X, 0.0);
+    EXPECT_NEAR(F(0, 1), k * (d - r) * (d - r) / d, 1e-12);
+    Eigen::SparseMatrix<double> K;
+    ib::tangent_matrix(pair, X, 0.0, K);
+    std::printf("  r = %.3f d: force %.3e, max |K| %.3e (k = %.0f)\n", r / d, F(0, 1), Eigen::MatrixXd(K).cwiseAbs().maxCoeff(), k);
+    if (r > 0.99 * d) {
+      EXPECT_LT(Eigen::MatrixXd(K).cwiseAbs().maxCoeff(), 0.01 * k);
+    }
+  }
 }
 
 TEST(ContactPenalty, RegionsThatShareNoPointArePartners) {

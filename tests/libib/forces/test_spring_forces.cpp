@@ -86,6 +86,30 @@ TEST(SpringForces, CompressedSpringHasNegativeGeometricStiffness) {
   EXPECT_DOUBLE_EQ(springs.energy(X, 0.0), 1.0);
 }
 
+// Tension-only springs (mode "static", static.tension_only): compressed springs drop out of
+// force, energy and tangent; stretched ones are unchanged; the tangent still matches FD.
+TEST(SpringForces, TensionOnlySpringsIgnoreCompression) {
+  const RandomSprings r = random_springs(12, 30, 7);
+  ib::SpringForces linear, tension;
+  linear.append(r.segments);
+  tension.append(r.segments);
+  tension.set_tension_only(true);
+  ib::SpringForces stretched;
+  std::vector<fg::Segment> taut;
+  for (const auto& g : r.segments)
+    if ((r.X.col(g.j) - r.X.col(g.i)).norm() > g.rest_length) taut.push_back(g);
+  ASSERT_GT(taut.size(), 3u);
+  ASSERT_LT(taut.size(), r.segments.size());
+  stretched.append(taut);
+  const Eigen::Matrix3Xd F = ib::total_force(tension, r.X, 0.0), Fs = ib::total_force(stretched, r.X, 0.0);
+  EXPECT_LT((F - Fs).norm(), 1e-12 * Fs.norm());
+  EXPECT_GT((ib::total_force(linear, r.X, 0.0) - Fs).norm(), 1e-3 * Fs.norm());
+  EXPECT_NEAR(tension.energy(r.X, 0.0), stretched.energy(r.X, 0.0), 1e-12);
+  const double et = ib::test::tangent_error(tension, r.X, 0.0, 1e-7);
+  std::printf("tension-only: %zu of %zu springs taut, tangent vs FD %.2e\n", taut.size(), r.segments.size(), et);
+  EXPECT_LT(et, 1e-6);
+}
+
 TEST(SpringForces, AppendShiftsIndicesByTheOffset) {
   const RandomSprings r = random_springs(10, 20, 4);
   ib::SpringForces one, two;

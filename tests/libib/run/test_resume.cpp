@@ -26,15 +26,20 @@ std::string slurp(const fs::path& f) {
   return s.str();
 }
 
-TEST(Resume, InterruptedAndResumedRunIsBitIdentical) {
+class ResumeWithPredictor : public ::testing::TestWithParam<const char*> {};
+
+// With either predictor (the extrapolating one keeps the last step's point velocity in the
+// checkpoint).
+TEST_P(ResumeWithPredictor, InterruptedAndResumedRunIsBitIdentical) {
   ib::test::MembraneSpec spec;
   spec.n = 6;
   const auto net = ib::test::membrane_network(spec);
-  const auto dir = ib::test::fresh_test_dir("resume");
+  const auto dir = ib::test::fresh_test_dir(std::string("resume_") + GetParam());
   const double dt = 1e-4;
   auto j = ib::test::membrane_scene(dir, net, 0.04, 16, dt, 40 * dt, 5 * dt);
   j["fluid"]["convection"] = true;
   j["time"]["checkpoint_every"] = 10;
+  j["predictor"] = GetParam();
   j["initial_velocity"] = {{"type", "taylor-green"}, {"amplitude", 0.02}};
   j["probes"].push_back({{"name", "u_mid"}, {"type", "velocity"}, {"at", {0.01, 0.013, 0.02}}});
   const auto scene = ib::read_scene(ib::test::write_scene(dir, j));
@@ -77,6 +82,8 @@ TEST(Resume, InterruptedAndResumedRunIsBitIdentical) {
   EXPECT_EQ(slurp(dir / "whole" / "probes.csv"), slurp(dir / "pieces" / "probes.csv"));
   EXPECT_EQ(slurp(dir / "whole" / "log.txt"), slurp(dir / "pieces" / "log.txt"));
 }
+
+INSTANTIATE_TEST_SUITE_P(Predictors, ResumeWithPredictor, ::testing::Values("interpolate", "extrapolate"));
 
 TEST(Resume, RefusesACheckpointOfAnotherScene) {
   ib::test::MembraneSpec spec;
