@@ -42,7 +42,7 @@ json time_step_json(const Scene& scene, const SceneSetup& setup) {
 StableDt stable_dt_of(const Scene& scene, const SceneSetup& setup) {
   const auto& f = scene.fluid;
   const double h = std::min({f.box[0] / f.grid[0], f.box[1] / f.grid[1], f.box[2] / f.grid[2]});
-  return stable_dt(f.density, f.viscosity, h, scene.kernel, setup.springs);
+  return stable_dt(f.density, f.viscosity, h, scene.kernel, setup.springs, scene.predictor);
 }
 
 json run_json(const RunInfo& info, const char* status, const RunSummary& summary,

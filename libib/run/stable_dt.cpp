@@ -149,7 +149,8 @@ KindLimit limit_of(double rho, double mu, double h, KernelType kernel, SpringKin
 
 }  // namespace
 
-StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const StiffestSprings& springs) {
+StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const StiffestSprings& springs,
+                   Predictor predictor) {
   const KindLimit seg = limit_of(rho, mu, h, kernel, SpringKind::segment, springs.segment.stiffness);
   const double s_tether = std::max(springs.tether.stiffness, springs.tether_cell);
   const KindLimit teth = limit_of(rho, mu, h, kernel, SpringKind::tether, s_tether);
@@ -183,6 +184,10 @@ StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const Sti
           : fmt::format("dt_v = C_v mu h / s = {} x {:.4g} Pa s x {:.4g} m / {:.4g} N/m = {:.4g} s (C_v of a {} "
                         "with kernel {}; the inertial dt_s = C_s sqrt(rho h^3 / s) = {:.4g} s is smaller{})",
                         viscous_constant(kernel, e.kind), mu, h, s, L.viscous, kind, k, L.inertial, note);
+  if (predictor == Predictor::extrapolate) {
+    e.dt *= extrapolating_factor;
+    e.formula += fmt::format(", x {} for the extrapolating predictor = {:.4g} s", extrapolating_factor, e.dt);
+  }
   return e;
 }
 

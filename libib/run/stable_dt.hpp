@@ -15,6 +15,7 @@
 // so each kind's limit is max(dt_s, dt_v) (viscosity only ever helps), and the estimate is
 // the smaller of the segments' and the tethers' limits.
 
+#include "integrators/ib_integrator.hpp"  // Predictor
 #include "kernels/kernel_type.hpp"
 #include "network/network.hpp"
 
@@ -96,7 +97,11 @@ struct StableDt {
 };
 
 // The estimate for density rho [kg/m^3], viscosity mu [Pa s], grid spacing h [m] (the
-// smallest of the three), the kernel and the stiffest springs.
-StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const StiffestSprings& springs);
+// smallest of the three), the kernel and the stiffest springs. The constants are fitted on
+// the interpolating predictor; the extrapolating one's limit measured 0.30-0.65 of it
+// (StabilityMap.ExtrapolatingPredictorRows), so its estimate is extrapolating_factor x that.
+inline constexpr double extrapolating_factor = 0.29;
+StableDt stable_dt(double rho, double mu, double h, KernelType kernel, const StiffestSprings& springs,
+                   Predictor predictor = Predictor::interpolate);
 
 }  // namespace ib

@@ -317,7 +317,7 @@ Scene parse_scene(const json& j, const fs::path& file) {
     const auto& f = scene.fluid;
     const StiffestSprings springs = scene_springs(placed, f.box, f.grid);
     const double h = std::min({f.box[0] / f.grid[0], f.box[1] / f.grid[1], f.box[2] / f.grid[2]});
-    return stable_dt(f.density, f.viscosity, h, scene.kernel, springs);
+    return stable_dt(f.density, f.viscosity, h, scene.kernel, springs, scene.predictor);
   };
   const auto time_it = j.find("time");
   const bool dt_is_string = time_it != j.end() && time_it->is_object() && time_it->contains("dt") &&

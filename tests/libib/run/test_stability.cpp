@@ -43,6 +43,7 @@ struct Case {
   double tether_factor = 0.0;  // > 0: every tether_stride-th point tethered to its start,
   int tether_stride = 4;       //      stiffness tether_factor x the stiffest segment
   int steps = 300;
+  ib::Predictor predictor = ib::Predictor::interpolate;
 };
 
 constexpr double box = 0.04, rho = 1000.0;
@@ -90,7 +91,7 @@ Prepared prepare(const Case& c) {
 double spring_time(const Prepared& p) { return std::sqrt(rho * p.h * p.h * p.h / p.s_max); }
 
 ib::StableDt estimate(const Case& c, const Prepared& p) {
-  return ib::stable_dt(rho, c.mu, p.h, c.kernel, p.springs);
+  return ib::stable_dt(rho, c.mu, p.h, c.kernel, p.springs, c.predictor);
 }
 
 // One trial: true when N steps of dt stay stable.
@@ -102,6 +103,7 @@ bool stable(const Case& c, const Prepared& p, double dt) {
   params.convection = c.convection;
   params.kernel = c.kernel;
   params.fft_planning = ib::FftPlanning::estimate;
+  params.predictor = c.predictor;
   ib::ForceSum forces;
   forces.add(ib::make_springs(p.net));
   if (!p.net.tethers.empty()) forces.add(ib::make_tethers(p.net));
@@ -263,6 +265,26 @@ TEST(StabilityMap, PrintsTheMapAndTheEstimateIsStableOnEveryRow) {
     Case c = base; c.kernel = k; c.mu = 1000.0; row("viscosity", c);
   }
   { Case c = base; c.mu = 1e4; row("viscosity", c); }
+  { Case c = base; c.convection = true; row("convection", c); }
+  { Case c = base; c.steps = 1000; row("1000 steps", c); }
+}
+
+// The extrapolating predictor (scene key "predictor"), on rows of the map above: its limit
+// measured 0.30-0.65 of the interpolating predictor's estimate, so its estimate carries the
+// factor ib::extrapolating_factor; every row must be stable at it.
+TEST(StabilityMap, ExtrapolatingPredictorRows) {
+  std::printf("| sweep (extrapolating predictor) | E [Pa] | s_max [N/m] | grid | spacing/h | kernel | mu [Pa s] | convection | tethers | "
+              "tethers per cell | sqrt(rho h^3/s_cell) [s] | dt_max/sqrt(rho h^3/max(s, s_cell)) | "
+              "sqrt(rho h^3/s) [s] | dt_max [s] | dt_max/sqrt(rho h^3/s) | dt_unstable/sqrt(.) | "
+              "sqrt(rho h^3/s)/(rho h^2/mu) | dt_max/estimate | trials | seconds |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  Case base;
+  base.predictor = ib::Predictor::extrapolate;
+  for (double E : {1e3, 1e5, 1e7}) { Case c = base; c.E = E; row("stiffness", c); }
+  for (int n : {12, 32}) { Case c = base; c.grid = n; row("grid", c); }
+  for (auto k : {ib::KernelType::ib3, ib::KernelType::ib6, ib::KernelType::bspline4}) { Case c = base; c.kernel = k; row("kernel", c); }
+  for (double mu : {1.0, 1000.0}) { Case c = base; c.mu = mu; row("viscosity", c); }
+  { Case c = base; c.tether_factor = 10.0; row("tethers", c); }
   { Case c = base; c.convection = true; row("convection", c); }
   { Case c = base; c.steps = 1000; row("1000 steps", c); }
 }
