@@ -111,6 +111,12 @@ TEST_F(IbsolveCli, SceneErrorsExitOneNamingFileAndKey) {
   s["structures"][0]["hold"] = "some";
   expect_scene_error(s, "structures[0].hold");
   s = scene;
+  s["hold_iterations"] = 0;
+  expect_scene_error(s, "hold_iterations");
+  s = scene;
+  s["predictor"] = "midpoint";
+  expect_scene_error(s, "predictor");
+  s = scene;
   s["mode"] = "static";
   s["structures"][0]["hold"] = "tethered";
   expect_scene_error(s, "structures[0].hold: points are held by direct forcing of the fluid");
