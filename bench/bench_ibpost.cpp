@@ -5,6 +5,7 @@
 //   build/bench/bench_ibpost --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 // Files go to $BENCH_IBPOST_DIR (default /tmp/bench_ibpost), removed at the end.
 #include "post/elements_csv.hpp"
+#include "post/fold_angle.hpp"
 #include "post/frame_summary.hpp"
 #include "post/vtk_output.hpp"
 
@@ -66,6 +67,23 @@ void BM_element_fields(benchmark::State& state) {
   elements_counter(state);
 }
 
+// The fold angle alone (fold_angle.hpp, part of BM_element_fields): per frame, and the
+// same-region neighbour list built once per network (in build_post_model).
+void BM_fold_angles(benchmark::State& state) {
+  Case& c = the_case();
+  std::vector<Eigen::Vector3d> normal;
+  std::vector<double> fold;
+  fg::fold_angles_deg(c.net, c.model.neighbours, c.X, normal, fold);
+  for (auto _ : state) fg::fold_angles_deg(c.net, c.model.neighbours, c.X, normal, fold);
+  elements_counter(state);
+}
+
+void BM_element_neighbours(benchmark::State& state) {
+  Case& c = the_case();
+  for (auto _ : state) benchmark::DoNotOptimize(fg::element_neighbours(c.net));
+  elements_counter(state);
+}
+
 void BM_segment_fields(benchmark::State& state) {
   Case& c = the_case();
   fg::SegmentFields f;
@@ -104,7 +122,7 @@ void BM_write_fibres_vtp(benchmark::State& state) {
 void BM_write_elements_csv(benchmark::State& state) {
   Case& c = the_case();
   const auto f = fg::compute_element_fields(c.model, c.X);
-  for (auto _ : state) fg::write_elements_csv(c.dir / "elements.csv", c.net, f);
+  for (auto _ : state) fg::write_elements_csv(c.dir / "elements.csv", c.model, f);
   state.counters["MB"] = static_cast<double>(fs::file_size(c.dir / "elements.csv")) / 1e6;
 }
 
@@ -122,7 +140,7 @@ void BM_frame_processed_and_written(benchmark::State& state) {
     benchmark::DoNotOptimize(fg::summarise_frame(c.model, f, s, c.X, 0, 0));
     w.write_surface(c.dir / "surface.vtp", f);
     w.write_fibres(c.dir / "fibres.vtp", c.X, s);
-    fg::write_elements_csv(c.dir / "elements.csv", c.net, f);
+    fg::write_elements_csv(c.dir / "elements.csv", c.model, f);
   };
   frame();  // warm
   for (auto _ : state) frame();
@@ -142,7 +160,7 @@ void BM_frame_first_written(benchmark::State& state) {
     benchmark::DoNotOptimize(fg::summarise_frame(c.model, f, s, c.X, 0, 0));
     w.write_surface(c.dir / "surface.vtp", f);
     w.write_fibres(c.dir / "fibres.vtp", c.X, s);
-    fg::write_elements_csv(c.dir / "elements.csv", c.net, f);
+    fg::write_elements_csv(c.dir / "elements.csv", c.model, f);
   }
   elements_counter(state);
 }
@@ -150,6 +168,8 @@ void BM_frame_first_written(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_element_fields)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_fold_angles)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_element_neighbours)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_segment_fields)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_summary)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_write_surface_vtp)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -39,6 +39,7 @@ target_link_libraries(fg_gap_check PUBLIC fg_network PRIVATE CGAL::CGAL ib_warni
 add_library(fg_fibregen
   construct/fibregen_config.cpp
   construct/build_network.cpp
+  construct/beam_network.cpp
   construct/chord_network.cpp
   construct/tether_network.cpp
   construct/segment_owner.cpp
@@ -59,6 +60,7 @@ target_link_libraries(fg_fibregen
 add_library(fg_post
   post/post_model.cpp
   post/element_fields.cpp
+  post/fold_angle.cpp
   post/frame_summary.cpp
   post/probe_series.cpp
   post/elements_csv.cpp

@@ -19,10 +19,11 @@ target_link_libraries(ib_core
   PUBLIC fg::network Eigen3::Eigen Threads::Threads
   PRIVATE FFTW::Threads fmt::fmt spdlog::spdlog ib_warnings)
 
-# ---- ib::forces: springs, tethers, pressure loads (ForceModel implementations) ----
+# ---- ib::forces: springs, tethers, beams, pressure loads (ForceModel implementations) ----
 add_library(ib_forces
   forces/spring_forces.cpp
   forces/tether_forces.cpp
+  forces/beam_forces.cpp
   forces/pressure_load.cpp
   forces/force_sum.cpp
   forces/point_hash.cpp

@@ -49,13 +49,22 @@ NetworkSummary summarize_network(const Network& network) {
     s.stiffest_owner = owner_of(network, s.stiffest_segment);
   }
   for (const Tether& t : network.tethers) s.max_tether_stiffness = std::max(s.max_tether_stiffness, t.stiffness);
+  s.beams = static_cast<Index>(network.beams.size());
+  if (!network.beams.empty()) {
+    s.min_beam_stiffness = std::numeric_limits<double>::infinity();
+    for (const Beam& b : network.beams) {
+      s.min_beam_stiffness = std::min(s.min_beam_stiffness, b.stiffness);
+      s.max_beam_stiffness = std::max(s.max_beam_stiffness, b.stiffness);
+    }
+  }
   return s;
 }
 
 std::vector<std::string> summary_lines(const Network& network, const NetworkSummary& s) {
   std::vector<std::string> lines;
-  lines.push_back(fmt::format("{} points, {} segments, {} elements, {} chords, {} tethers", s.points, s.segments,
-                              s.elements, s.chords, s.tethers));
+  lines.push_back(fmt::format("{} points, {} segments, {} elements, {} chords, {} tethers{}", s.points, s.segments,
+                              s.elements, s.chords, s.tethers,
+                              s.beams > 0 ? fmt::format(", {} beams", s.beams) : std::string()));
   for (std::size_t r = 0; r < network.regions.size(); ++r)
     lines.push_back(fmt::format("region '{}': area {:.6g} m^2 (material '{}')", network.regions[r].name,
                                 s.region_area[r],
@@ -68,6 +77,12 @@ std::vector<std::string> summary_lines(const Network& network, const NetworkSumm
                                 s.stiffest_segment, g.i, g.j, s.stiffest_owner, g.stiffness, g.rest_length));
   }
   if (s.tethers > 0) lines.push_back(fmt::format("stiffest tether {:.6g} N/m", s.max_tether_stiffness));
+  // A chain of beams k_b/2 |X_i - 2 X_k + X_j|^2 at every point has its stiffest mode (the
+  // zigzag) at 16 k_b: that, not k_b, is what competes with s_max for an explicit time step.
+  if (s.beams > 0)
+    lines.push_back(fmt::format("bending beam stiffness {:.6g} .. {:.6g} N/m "
+                                "(stiffest zigzag mode 16 k_b = {:.6g} N/m)",
+                                s.min_beam_stiffness, s.max_beam_stiffness, 16 * s.max_beam_stiffness));
   return lines;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The summary fibregen prints at the end: counts, area per region, the range of segment
 // stiffness and rest length, and the stiffest spring, which sets an explicit solver's time
-// step (dt ~ sqrt(m / s_max)).
+// step (dt ~ sqrt(m / s_max)); with bending (issue 8) also the beams' stiffness range.
 
 #include "network/network.hpp"
 
@@ -18,6 +18,8 @@ struct NetworkSummary {
   Index stiffest_segment = -1;
   std::string stiffest_owner;  // "region 'anterior'" or "chord 'chord_1'"
   double max_tether_stiffness = 0;  // [N/m]
+  Index beams = 0;
+  double min_beam_stiffness = 0, max_beam_stiffness = 0;  // k_b [N/m]
 };
 
 NetworkSummary summarize_network(const Network& network);

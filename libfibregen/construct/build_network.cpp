@@ -77,6 +77,7 @@ void add_surface_network(NetworkBuilder& b) {
     }
     b.region_of_surface[surface_of_name[g]] = static_cast<Index>(b.network.regions.size());
     b.network.regions.push_back({names[g], material_of_rule[r]});
+    b.rule_of_region.push_back(r);
   }
 
   const MeshIndex nq = mesh.num_quads();
@@ -117,6 +118,7 @@ void add_surface_network(NetworkBuilder& b) {
 Network build_network(const QuadMesh& mesh, const FibregenConfig& config, std::vector<std::string>& warnings) {
   NetworkBuilder b(mesh, config, warnings);
   add_surface_network(b);
+  add_beam_network(b);
   b.node_point.assign(static_cast<std::size_t>(mesh.num_nodes()), -1);
   add_chord_network(b);
   add_tether_network(b);

@@ -4,6 +4,8 @@
 //    neighbours) and the centre c; four segments a1-c, c-a3, b1-c, c-b3 with stiffness
 //    s = 2 E h A_E / l^2 and rest length l/2, l = |a3 - a1| (resp. |b3 - b1|) the whole
 //    fibre; the element table with A_E and (alpha, beta, gamma) of Eq. 7.
+//  - beams (beyond the paper, issue 8): bending along the fibre lines of regions with
+//    "bending" > 0 (construct/beam_network.cpp);
 //  - chords: physical curves matching the config's chord keys (construct/chord_network.cpp);
 //  - tethers: every network point on a tethered group (construct/tether_network.cpp).
 // The mesh must have passed check_and_repair_mesh (no degenerate or non-manifold elements).

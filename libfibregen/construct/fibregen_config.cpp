@@ -50,6 +50,16 @@ class Parser {
     return x;
   }
 
+  double non_negative(const Json& object, const std::string& path, const char* key, double fallback) const {
+    const std::string at = path.empty() ? key : path + "." + key;
+    if (!object.contains(key)) return fallback;
+    const Json& v = object.at(key);
+    if (!v.is_number()) fail(at, fmt::format("expected a number >= 0, got {}", v.dump()));
+    const double x = v.get<double>();
+    if (!(x >= 0.0) || !std::isfinite(x)) fail(at, fmt::format("expected a number >= 0, got {}", v.dump()));
+    return x;
+  }
+
   std::string string(const Json& object, const std::string& path, const char* key, std::string fallback) const {
     if (!object.contains(key)) return fallback;
     const Json& v = object.at(key);
@@ -86,6 +96,8 @@ const char* unit_name(LengthUnit unit) {
   }
   return "m";
 }
+
+const char* bending_rest_name(BendingRest rest) { return rest == BendingRest::flat ? "flat" : "initial"; }
 
 bool is_glob(std::string_view pattern) { return pattern.find_first_of("*?") != std::string_view::npos; }
 
@@ -134,9 +146,15 @@ FibregenConfig parse_fibregen_config(const std::string& json_text, const std::st
   if (!root["surfaces"].is_object()) p.fail("surfaces", "expected an object of group name -> material");
   for (const auto& [key, value] : root["surfaces"].items()) {
     const std::string at = quoted_path("surfaces", key);
-    p.only_keys(value, at, {"E", "thickness", "material"});
-    config.surfaces.push_back({key, p.string(value, at, "material", key), p.positive(value, at, "E", true),
-                               p.positive(value, at, "thickness", true)});
+    p.only_keys(value, at, {"E", "thickness", "material", "bending", "bending_rest"});
+    SurfaceRule rule{key, p.string(value, at, "material", key), p.positive(value, at, "E", true),
+                     p.positive(value, at, "thickness", true)};
+    rule.bending = p.non_negative(value, at, "bending", 0.0);
+    const std::string rest = p.string(value, at, "bending_rest", "initial");
+    if (rest == "initial") rule.bending_rest = BendingRest::initial;
+    else if (rest == "flat") rule.bending_rest = BendingRest::flat;
+    else p.fail(at + ".bending_rest", fmt::format("expected \"initial\" or \"flat\", got \"{}\"", rest));
+    config.surfaces.push_back(rule);
   }
   if (root.contains("chords")) {
     if (!root["chords"].is_object()) p.fail("chords", "expected an object");
@@ -171,7 +189,11 @@ std::string resolved_config_json(const FibregenConfig& config) {
   if (config.mesh_size > 0) root["mesh_size"] = config.mesh_size;
   root["surfaces"] = Json::object();
   for (const auto& s : config.surfaces)
-    root["surfaces"][s.pattern] = {{"E", s.E}, {"thickness", s.thickness}, {"material", s.material}};
+    root["surfaces"][s.pattern] = {{"E", s.E},
+                                   {"thickness", s.thickness},
+                                   {"material", s.material},
+                                   {"bending", s.bending},
+                                   {"bending_rest", bending_rest_name(s.bending_rest)}};
   root["chords"] = Json::object();
   for (const auto& c : config.chords) root["chords"][c.pattern] = {{"E", c.E}, {"area", c.area}};
   root["tethers"] = Json::object();

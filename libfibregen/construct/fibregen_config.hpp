@@ -1,7 +1,7 @@
 #pragma once
 // The fibregen config (docs/fibregen.md), parsed once into typed structs:
 //   { "unit": "mm", "mesh_size": 0.5,
-//     "surfaces": { "anterior": {"E": 5.4e6, "thickness": 1.0e-4}, "*": {...} },
+//     "surfaces": { "anterior": {"E": 5.4e6, "thickness": 1.0e-4, "bending": 1}, "*": {...} },
 //     "chords":   { "chord_*": {"E": 3.0e8, "area": 4.0e-7} },
 //     "tethers":  { "annulus": {"stiffness": 1.0e4}, "papillary_*": {"stiffness": 1.0e5} } }
 // `unit` is the mesh's length unit; mesh_size is in that unit; material values are SI.
@@ -19,11 +19,21 @@ enum class LengthUnit { m, cm, mm, um };
 double metres_per_unit(LengthUnit unit);
 const char* unit_name(LengthUnit unit);
 
+// The rest shape of a region's bending beams (issue 8): `initial` = the meshed shape is
+// stress-free in bending; `flat` = straight fibres at rest (a leaflet cut from a flat sheet).
+enum class BendingRest { initial, flat };
+
+const char* bending_rest_name(BendingRest rest);
+
 struct SurfaceRule {
   std::string pattern;   // group name or glob
   std::string material;  // material name written to the network (default: the pattern)
   double E = 0.0;          // Young's modulus [Pa]
   double thickness = 0.0;  // [m]
+  // Bending stiffness beyond the paper (issue 8): a factor on the plate bending modulus
+  // D = E h^3 / 12 [N m]; 0 = no bending beams (the paper's model).
+  double bending = 0.0;
+  BendingRest bending_rest = BendingRest::initial;
 };
 
 struct ChordRule {

@@ -1,7 +1,7 @@
 #pragma once
-// Internal to construct/: the state shared by the surface, chord and tether stages of
-// build_network, so that chords reuse the leaflet's edge-midpoint points and tethers find
-// every point on a group.
+// Internal to construct/: the state shared by the surface, beam, chord and tether stages of
+// build_network, so that chords reuse the leaflet's edge-midpoint points, tethers find
+// every point on a group and beams find each region's config rule.
 
 #include "construct/fibregen_config.hpp"
 #include "mesh/edge_map.hpp"
@@ -28,6 +28,7 @@ struct NetworkBuilder {
   std::vector<Index> node_point;        // mesh node -> network point at the node (chord ends), or -1
   std::vector<char> node_on_surface;    // mesh node is a corner of some quad
   std::vector<Index> region_of_surface; // QuadMesh surface -> network region, or -1 (no quads)
+  std::vector<std::size_t> rule_of_region;  // network region -> index into config.surfaces
 
   Index add_point(const Eigen::Vector3d& x) {
     points.push_back(x);
@@ -47,6 +48,9 @@ std::vector<int> match_rules(const std::vector<std::string>& patterns, const std
                              const std::string& config_file, std::vector<std::string>& warnings);
 
 void add_surface_network(NetworkBuilder& b);
+// Bending beams along the fibre lines of regions with "bending" > 0 (issue 8,
+// construct/beam_network.cpp); after add_surface_network, before points are added elsewhere.
+void add_beam_network(NetworkBuilder& b);
 void add_chord_network(NetworkBuilder& b);
 void add_tether_network(NetworkBuilder& b);
 

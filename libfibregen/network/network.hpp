@@ -65,6 +65,24 @@ struct Tether {
   double stiffness = 0.0;                           // [N/m]
 };
 
+// A bending beam along a fibre line (beyond the paper, which has no bending stiffness; issue 8):
+// three consecutive points i-k-j of a fibre (an element's a1-c-a3 or b1-c-b3, or the centres
+// of two neighbouring elements and their shared edge midpoint) with the energy
+//   W = stiffness/2 |X_i - 2 X_k + X_j - C|^2,
+// the discrete form of the beam energy EI/2 |X''|^2 ds with stiffness = EI / ds^3. The rest
+// curvature vector C is stored in the beam's own orthonormal frame (t, w, n):
+//   t = (X_j - X_i) / |X_j - X_i|                     along the fibre line,
+//   w = the part of X_frame - X_k normal to t, unit   across it (in the surface),
+//   n = t x w                                          (the surface normal),
+// and rotates with it, so a rigid motion of a curved beam costs nothing. rest_curvature = 0
+// makes the beam straight at rest.
+struct Beam {
+  Index i = 0, k = 0, j = 0;  // the fibre line's points, k in the middle
+  Index frame = 0;            // a fourth point off the line that fixes w (and so n)
+  double stiffness = 0.0;     // [N/m]
+  Eigen::Vector3d rest_curvature = Eigen::Vector3d::Zero();  // (C.t, C.w, C.n) [m]
+};
+
 struct Source {
   std::string mesh;       // file name of the source mesh
   std::string sha256;     // of the source mesh file's bytes
@@ -81,6 +99,7 @@ struct Network {
   std::vector<Element> elements;
   std::vector<Chord> chords;
   std::vector<Tether> tethers;
+  std::vector<Beam> beams;  // optional in the file ("beams"); empty = no bending (the paper's model)
 
   Index num_points() const { return points.cols(); }
 };

@@ -17,7 +17,7 @@ Network read_network(const std::filesystem::path& file);
 void write_network(const std::filesystem::path& file, const Network& network);
 
 // Throws InputError if the network breaks an invariant the reader checks (indices in
-// range, positive stiffness and rest length, finite numbers, distinct element points).
+// range, positive stiffness and rest length, finite numbers, distinct element and beam points).
 // `where` prefixes the messages (usually the file name).
 void validate_network(const Network& network, const std::string& where);
 

@@ -77,7 +77,13 @@ constexpr Field root_fields[] = {
     {"elements", {Want::array, Ctx::elements}},
     {"chords", {Want::array, Ctx::chords}},
     {"tethers", {Want::array, Ctx::tethers}},
+    {"beams", {Want::array, Ctx::beams}},  // optional (root_optional): added to version 1 by issue 8
 };
+
+// Bit k set: root_fields[k] may be absent. "beams" came after the first version-1 files, which
+// stay valid and read as a network without bending.
+constexpr std::uint32_t root_optional = 1u << 11;
+static_assert(root_fields[11].name == "beams");
 
 constexpr Field source_fields[] = {
     {"mesh", {Want::string, Ctx::skip, [](Target& t, std::size_t, Scalar& s) { t.net.source.mesh = std::move(*s.text); }}},
@@ -121,6 +127,15 @@ void set_element_recon(Target& t, std::size_t k, Scalar& s) { t.net.elements.bac
 void set_tether_point(Target& t, std::size_t, Scalar& s) { t.net.tethers.back().point = s.index; }
 void set_tether_anchor(Target& t, std::size_t k, Scalar& s) { t.net.tethers.back().anchor[static_cast<Eigen::Index>(k - 1)] = s.number; }
 void set_tether_stiffness(Target& t, std::size_t, Scalar& s) { t.net.tethers.back().stiffness = s.number; }
+void set_beam_point(Target& t, std::size_t k, Scalar& s) {
+  Beam& b = t.net.beams.back();
+  Index* const points[] = {&b.i, &b.k, &b.j, &b.frame};
+  *points[k] = s.index;
+}
+void set_beam_stiffness(Target& t, std::size_t, Scalar& s) { t.net.beams.back().stiffness = s.number; }
+void set_beam_curvature(Target& t, std::size_t k, Scalar& s) {
+  t.net.beams.back().rest_curvature[static_cast<Eigen::Index>(k - 5)] = s.number;
+}
 
 constexpr Slot point_slots[] = {{Want::number, Ctx::skip, set_coordinate}, {Want::number, Ctx::skip, set_coordinate},
                                 {Want::number, Ctx::skip, set_coordinate}};
@@ -130,6 +145,12 @@ constexpr Slot segment_slots[] = {{Want::index, Ctx::skip, set_segment_point}, {
 constexpr Slot tether_slots[] = {{Want::index, Ctx::skip, set_tether_point}, {Want::number, Ctx::skip, set_tether_anchor},
                                  {Want::number, Ctx::skip, set_tether_anchor}, {Want::number, Ctx::skip, set_tether_anchor},
                                  {Want::number, Ctx::skip, set_tether_stiffness}};
+constexpr Slot beam_slots[] = {{Want::index, Ctx::skip, set_beam_point}, {Want::index, Ctx::skip, set_beam_point},
+                               {Want::index, Ctx::skip, set_beam_point}, {Want::index, Ctx::skip, set_beam_point},
+                               {Want::number, Ctx::skip, set_beam_stiffness},
+                               {Want::number, Ctx::skip, set_beam_curvature},
+                               {Want::number, Ctx::skip, set_beam_curvature},
+                               {Want::number, Ctx::skip, set_beam_curvature}};
 constexpr Slot element_point_slots[] = {
     {Want::index, Ctx::skip, set_element_point}, {Want::index, Ctx::skip, set_element_point},
     {Want::index, Ctx::skip, set_element_point}, {Want::index, Ctx::skip, set_element_point},
@@ -143,7 +164,7 @@ constexpr std::array<Schema, num_contexts> make_schemas() {
   std::array<Schema, num_contexts> s{};
   auto at = [&](Ctx c) -> Schema& { return s[static_cast<std::size_t>(c)]; };
   at(Ctx::document) = {.positions = document_slots, .shape = "one object"};
-  at(Ctx::root) = {.fields = root_fields};
+  at(Ctx::root) = {.fields = root_fields, .optional = root_optional};
   at(Ctx::source) = {.fields = source_fields, .optional = 1u << 3};  // config is optional
   at(Ctx::material) = {.fields = material_fields,
                        .open = [](Target& t, std::uint64_t) { t.net.materials.emplace_back(); }};
@@ -156,7 +177,7 @@ constexpr std::array<Schema, num_contexts> make_schemas() {
   at(Ctx::materials) = {.each = {Want::object, Ctx::material}};
   at(Ctx::regions) = {.each = {Want::object, Ctx::region}};
   // min_entry_bytes: a point is at least 4 bytes of CBOR (header + 3 one-byte numbers), a
-  // segment 5, a tether 6, an element 38 (its four keys alone take 24).
+  // segment 5, a tether 6, a beam 9, an element 38 (its four keys alone take 24).
   at(Ctx::points) = {.each = {Want::array, Ctx::point},
                      .open = [](Target& t, std::uint64_t n) { reserve(t.coords, 3 * n); },
                      .min_entry_bytes = 4};
@@ -170,11 +191,16 @@ constexpr std::array<Schema, num_contexts> make_schemas() {
   at(Ctx::tethers) = {.each = {Want::array, Ctx::tether},
                       .open = [](Target& t, std::uint64_t n) { reserve(t.net.tethers, n); },
                       .min_entry_bytes = 6};
+  at(Ctx::beams) = {.each = {Want::array, Ctx::beam},
+                    .open = [](Target& t, std::uint64_t n) { reserve(t.net.beams, n); },
+                    .min_entry_bytes = 9};
   at(Ctx::point) = {.positions = point_slots, .shape = "3 numbers [x, y, z]"};
   at(Ctx::segment) = {.positions = segment_slots, .shape = "4 entries [i, j, stiffness, rest_length]",
                       .open = [](Target& t, std::uint64_t) { append(t.net.segments); }};
   at(Ctx::tether) = {.positions = tether_slots, .shape = "5 entries [point, ax, ay, az, stiffness]",
                      .open = [](Target& t, std::uint64_t) { append(t.net.tethers); }};
+  at(Ctx::beam) = {.positions = beam_slots, .shape = "8 values [i, k, j, frame, stiffness, c_t, c_w, c_n]",
+                   .open = [](Target& t, std::uint64_t) { append(t.net.beams); }};
   at(Ctx::element_points) = {.positions = element_point_slots, .shape = "5 point indices [a1, a3, b1, b3, c]"};
   at(Ctx::element_recon) = {.positions = element_recon_slots, .shape = "3 numbers [alpha, beta, gamma]"};
   at(Ctx::chord_points) = {

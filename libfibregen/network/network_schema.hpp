@@ -42,8 +42,8 @@ enum class Want : std::uint8_t { string, number, index, integer, object, array }
 enum class Ctx : std::uint8_t {
   document,  // the whole file: holds one value, the root object
   root, source, material, region, element, chord,  // objects
-  materials, regions, points, segments, elements, chords, tethers,  // arrays of entries
-  point, segment, tether, element_points, element_recon, chord_points, chord_segments,
+  materials, regions, points, segments, elements, chords, tethers, beams,  // arrays of entries
+  point, segment, tether, beam, element_points, element_recon, chord_points, chord_segments,
   config,  // source.config: any JSON object, kept as text
   skip,    // the value of a field this reader does not know
 };

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string_view>
 
@@ -133,6 +134,28 @@ void check_tethers(const Checker& c, const Network& net) {
   }
 }
 
+// The bending beams of issue 8 (network.hpp): W = stiffness/2 |X_i - 2 X_k + X_j - C|^2 needs
+// four distinct points (k in the middle, frame off the line) and a positive stiffness; the
+// rest curvature C may be anything finite (zero: straight at rest; negative: curved the other way).
+void check_beams(const Checker& c, const Network& net) {
+  const auto num_points = static_cast<std::size_t>(net.num_points());
+  for (std::size_t k = 0; k < net.beams.size(); ++k) {
+    const Beam& b = net.beams[k];
+    const std::array<Index, 4> points{b.i, b.k, b.j, b.frame};
+    for (std::size_t m = 0; m < points.size(); ++m)
+      c.index(points[m], num_points, "point", [&] { return fmt::format("beams[{}][{}]", k, m); });
+    auto sorted = points;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      c.fail(fmt::format("beams[{}]", k),
+             fmt::format("the 4 points [i, k, j, frame] must be distinct, got {}", points));
+    c.positive(b.stiffness, "stiffness", [&] { return fmt::format("beams[{}][4]", k); });
+    for (int m = 0; m < 3; ++m)
+      c.finite(b.rest_curvature[m], "rest curvature component",
+               [&] { return fmt::format("beams[{}][{}]", k, m + 5); });
+  }
+}
+
 }  // namespace
 
 void validate_network(const Network& network, const std::string& where) {
@@ -144,6 +167,7 @@ void validate_network(const Network& network, const std::string& where) {
   check_elements(c, network);
   check_chords(c, network);
   check_tethers(c, network);
+  check_beams(c, network);
 }
 
 }  // namespace fg

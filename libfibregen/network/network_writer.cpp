@@ -219,7 +219,10 @@ class CborWriter {
 template <class Writer>
 void emit(Writer& w, const Network& net) {
   const bool has_config = !net.source.config.empty();
-  w.begin_object(11, Layout::lines);
+  // "beams" is optional and written only when there are any, so that a network without
+  // bending gives the same bytes as before the field existed (and any version-1 reader).
+  const bool has_beams = !net.beams.empty();
+  w.begin_object(has_beams ? 12 : 11, Layout::lines);
   w.key("format");
   w.text(network_format_name);
   w.key("version");
@@ -340,6 +343,22 @@ void emit(Writer& w, const Network& net) {
     w.end_array();
   }
   w.end_array();
+
+  if (has_beams) {
+    w.key("beams");
+    w.begin_array(net.beams.size(), Layout::lines);
+    for (const Beam& b : net.beams) {
+      w.begin_array(8, Layout::inline_);
+      w.index(b.i);
+      w.index(b.k);
+      w.index(b.j);
+      w.index(b.frame);
+      w.number(b.stiffness);
+      for (int d = 0; d < 3; ++d) w.number(b.rest_curvature[d]);
+      w.end_array();
+    }
+    w.end_array();
+  }
   w.end_object();
 }
 

@@ -21,6 +21,8 @@ void resize_all(ElementFields& f, std::size_t n) {
     for (auto* v : {&f.fibre_stretch[a], &f.fibre_strain[a], &f.fibre_force[a], &f.fibre_piola[a]})
       v->resize(n);
   for (auto& v : f.segment_stretch) v.resize(n);
+  f.fibre_normal.resize(n);
+  f.fold_angle_deg.resize(n);
 }
 
 SpringState spring_state(const Segment& s, const Eigen::Matrix3Xd& X) {
@@ -69,6 +71,8 @@ void compute_element_fields(const PostModel& model, const Eigen::Matrix3Xd& X, E
       f.fibre_piola[a][k] = m.piola;
     }
   }
+  // Crimping (issue 8): needs the neighbours' normals, so after the element loop.
+  fold_angles_deg(net, model.neighbours, X, f.fibre_normal, f.fold_angle_deg);
 }
 
 ElementFields compute_element_fields(const PostModel& model, const Eigen::Matrix3Xd& X) {
@@ -91,6 +95,7 @@ std::vector<NamedField> scalar_fields(const ElementFields& f) {
           {"fibre2_strain", "-", &f.fibre_strain[1]},
           {"fibre2_force", "N", &f.fibre_force[1]},
           {"fibre2_piola", "Pa", &f.fibre_piola[1]},
+          {"fold_angle_deg", "deg", &f.fold_angle_deg},
           {"segment_a1c_stretch", "-", &f.segment_stretch[0]},
           {"segment_ca3_stretch", "-", &f.segment_stretch[1]},
           {"segment_b1c_stretch", "-", &f.segment_stretch[2]},

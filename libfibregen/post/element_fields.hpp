@@ -1,7 +1,8 @@
 #pragma once
 // The per-frame quantities of ibpost (docs/ibpost.md): for every element the rebuilt quad
 // (Eqs. 7-8), its area and normal, the surface strain (Appendix A, convected base vectors),
-// the fibre measures (Section 2.3.1); for every segment its stretch and force.
+// the fibre measures (Section 2.3.1), the fold angle against its neighbours (fold_angle.hpp,
+// issue 8); for every segment its stretch and force.
 // Structure of arrays, element k / segment k in network order.
 
 #include "post/post_model.hpp"
@@ -24,6 +25,8 @@ struct ElementFields {
   std::vector<Eigen::Vector3d> principal_direction;  // unit, deformed surface [-]
   // Per fibre (0: a1-c-a3, 1: b1-c-b3):
   std::array<std::vector<double>, 2> fibre_stretch, fibre_strain, fibre_force, fibre_piola;
+  std::vector<Eigen::Vector3d> fibre_normal;  // unit (a3 - a1) x (b3 - b1), fold_angle.hpp [-]
+  std::vector<double> fold_angle_deg;         // largest angle to a same-region neighbour [deg]
   // Per spring (a1-c, c-a3, b1-c, c-b3):
   std::array<std::vector<double>, 4> segment_stretch;
 

@@ -24,14 +24,18 @@ std::string csv_field(const std::string& s) {
 
 }  // namespace
 
-void write_elements_csv(const std::filesystem::path& file, const Network& net,
+void write_elements_csv(const std::filesystem::path& file, const PostModel& model,
                         const ElementFields& f) {
+  const Network& net = *model.network;
+  if (f.size() != net.elements.size() || model.reference_fold_angle_deg.size() != f.size())
+    throw std::logic_error("write_elements_csv: fields of another network");
   std::vector<std::string> region(net.regions.size());
   for (std::size_t r = 0; r < region.size(); ++r) region[r] = csv_field(net.regions[r].name);
 
-  const std::array<const std::vector<double>*, 8> columns = {
+  const std::array<const std::vector<double>*, 10> columns = {
       &f.area,          &f.principal_green_strain, &f.principal_stretch, &f.principal_eng_strain,
-      &f.fibre_strain[0], &f.fibre_strain[1],      &f.fibre_piola[0],    &f.fibre_piola[1]};
+      &f.fibre_strain[0], &f.fibre_strain[1],      &f.fibre_piola[0],    &f.fibre_piola[1],
+      &f.fold_angle_deg, &model.reference_fold_angle_deg};
 
   // Formatted in blocks into one reused buffer and streamed out: a 1e6-element table is
   // ~170 MB, which as one string would cost its first-touch page faults on top.

@@ -1,5 +1,7 @@
 #include "post/frame_summary.hpp"
 
+#include <utility>
+
 namespace fg {
 namespace {
 
@@ -34,6 +36,18 @@ FrameSummary summarise_frame(const PostModel& model, const ElementFields& elemen
     for (int i = 0; i < 4; ++i)
       update(s.node_displacement, elements.displacement[k][i].norm(), static_cast<Index>(k),
              elements.nodes[k][i]);
+  }
+
+  s.fold_angle = fold_angle_stats(elements.fold_angle_deg);
+  s.reference_fold_angle = fold_angle_stats(model.reference_fold_angle_deg);
+  std::vector<std::vector<double>> fold(net.regions.size()), reference(net.regions.size());
+  for (std::size_t k = 0; k < net.elements.size(); ++k) {
+    fold[net.elements[k].region].push_back(elements.fold_angle_deg[k]);
+    reference[net.elements[k].region].push_back(model.reference_fold_angle_deg[k]);
+  }
+  for (std::size_t r = 0; r < net.regions.size(); ++r) {
+    s.regions[r].fold_angle = fold_angle_stats(std::move(fold[r]));
+    s.regions[r].reference_fold_angle = fold_angle_stats(std::move(reference[r]));
   }
 
   for (const Chord& c : net.chords) {

@@ -1,8 +1,10 @@
 #pragma once
-// Per-region maxima of the element quantities and where they occur, chord maxima and the
-// largest displacement of one frame (summary.json, docs/ibpost.md).
+// Per-region maxima of the element quantities and where they occur, the fold-angle
+// statistics, chord maxima and the largest displacement of one frame (summary.json,
+// docs/ibpost.md).
 
 #include "post/element_fields.hpp"
+#include "post/fold_angle.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -22,6 +24,8 @@ struct RegionMaxima {
   Index num_elements = 0;
   std::vector<std::string> names;  // scalar_fields() names
   std::vector<Maximum> maxima;     // same order; position = element centre c
+  FoldAngleStats fold_angle;            // this frame's fold angles (crimping, issue 8)
+  FoldAngleStats reference_fold_angle;  // the same at the network's points
 };
 
 struct ChordMaxima {
@@ -36,6 +40,7 @@ struct FrameSummary {
   std::vector<ChordMaxima> chords;
   Maximum point_displacement;  // |X - model.origin| over all points, position = current
   Maximum node_displacement;   // over rebuilt element nodes, index = element
+  FoldAngleStats fold_angle, reference_fold_angle;  // over all elements (each region's are above)
 };
 
 FrameSummary summarise_frame(const PostModel& model, const ElementFields& elements,

@@ -100,6 +100,9 @@ PostModel build_post_model(const Network& net, const std::string& where) {
     m.reference_nodes[k] = reconstruct_quad(m.reference[k], e.recon);
   }
   m.origin = net.points;
+  m.neighbours = element_neighbours(net);
+  std::vector<Eigen::Vector3d> reference_normals;
+  fold_angles_deg(net, m.neighbours, net.points, reference_normals, m.reference_fold_angle_deg);
 
   m.segment_chord.assign(net.segments.size(), -1);
   for (std::size_t c = 0; c < net.chords.size(); ++c)

@@ -1,10 +1,12 @@
 #pragma once
 // What ibpost needs from a network, prepared once and reused for every frame: each
 // element's reference fibre points and rebuilt reference quad, the springs of its two
-// fibres, its thickness, and for each segment the chord it belongs to.
+// fibres, its thickness, its same-region neighbours and reference fold angle, and for each
+// segment the chord it belongs to.
 
 #include "element/quad_reconstruction.hpp"
 #include "network/network.hpp"
+#include "post/fold_angle.hpp"
 
 #include <array>
 #include <string>
@@ -24,6 +26,10 @@ struct PostModel {
   // Springs a1-c, c-a3 (fibre 1), b1-c, c-b3 (fibre 2): indices into network->segments.
   std::vector<std::array<Index, 4>> springs;
   std::vector<double> thickness;  // h of the element's material [m]
+  ElementNeighbours neighbours;   // same region, sharing an edge midpoint (fold_angle.hpp)
+  // The fold angle at the network's points [deg]: a curved leaflet is folded a little
+  // between its elements already (a few degrees at 0.5 mm), so crimping is the change.
+  std::vector<double> reference_fold_angle_deg;
   // Per segment: index into network->chords, or -1 for a leaflet segment.
   std::vector<Index> segment_chord;
 };

@@ -220,17 +220,25 @@ bool python_has_matplotlib(const std::string& python) {
   return std::system(cmd.c_str()) == 0;
 }
 
-// Runs ibplot.py; a failed plot is a warning, not an error (the numbers are written already).
-void run_plot(const PostOptions& o, const std::vector<std::string>& args, PostReport& report) {
-  std::string cmd = shell_quote(o.python);
-  cmd.push_back(' ');
-  cmd.append(shell_quote(o.plot_script.string()));
-  for (const auto& a : args) {
-    cmd.push_back(' ');
-    cmd.append(shell_quote(a));
+// Runs ibplot.py once for all the pictures (`batch`: one line of JSON arguments each): a
+// Python start-up with the matplotlib imports costs about 1 s here, more than a picture.
+// A failed plot is a warning, not an error (the numbers are written already).
+void run_plots(const PostOptions& o, const std::vector<std::vector<std::string>>& jobs, const fs::path& jobs_file,
+               PostReport& report) {
+  if (jobs.empty()) return;
+  {
+    std::ofstream f(jobs_file);
+    for (const auto& args : jobs) {
+      f << nlohmann::json(args).dump() << '\n';
+      spdlog::debug("plot: {}", nlohmann::json(args).dump());
+    }
+    if (!f) throw std::runtime_error(fmt::format("{}: cannot write the plot jobs", jobs_file.string()));
   }
-  spdlog::debug("plot: {}", cmd);
-  if (std::system(cmd.c_str()) != 0) report.warnings.push_back(fmt::format("plot failed: {}", cmd));
+  const std::string cmd = fmt::format("{} {} batch {}", shell_quote(o.python), shell_quote(o.plot_script.string()),
+                                      shell_quote(jobs_file.string()));
+  spdlog::debug("plots: {}", cmd);
+  if (std::system(cmd.c_str()) != 0)
+    report.warnings.push_back(fmt::format("plot failed: {} (jobs: {})", cmd, nlohmann::json(jobs).dump()));
 }
 
 struct PlotInputs {
@@ -266,17 +274,18 @@ void make_plots(const PostOptions& o, const PlotInputs& in, const fs::path& dir,
   for (std::size_t k = 0; k < n; ++k) fibre[k] = std::max(f.fibre_strain[0][k], f.fibre_strain[1][k]);
   write_npy(data / "fibre_strain.npy", fibre.data(), {n});
   const std::string t = fmt::format("{:.6g}", in.time);
-  run_plot(o, {"valve", "--quads", (data / "quads.npy").string(), "--values",
+  std::vector<std::vector<std::string>> jobs;
+  jobs.push_back({"valve", "--quads", (data / "quads.npy").string(), "--values",
                (data / "principal_green_strain.npy").string(), "--label",
                "first principal Green-Lagrange strain", "--time", t, "--out",
-               (plots / "valve_principal_green_strain.png").string()}, report);
-  run_plot(o, {"valve", "--quads", (data / "quads.npy").string(), "--values",
+               (plots / "valve_principal_green_strain.png").string()});
+  jobs.push_back({"valve", "--quads", (data / "quads.npy").string(), "--values",
                (data / "fibre_strain.npy").string(), "--label", "max fibre strain (whole fibre)",
-               "--time", t, "--out", (plots / "valve_fibre_strain.png").string()}, report);
+               "--time", t, "--out", (plots / "valve_fibre_strain.png").string()});
 
   if (in.probes)
-    run_plot(o, {"probes", "--csv", in.probes->string(), "--dp", o.probe_columns.pressure_difference,
-                 "--flow", o.probe_columns.flow, "--out", (plots / "probes.png").string()}, report);
+    jobs.push_back({"probes", "--csv", in.probes->string(), "--dp", o.probe_columns.pressure_difference,
+                    "--flow", o.probe_columns.flow, "--out", (plots / "probes.png").string()});
 
   if (in.snapshot) {
     const FluidSlice s = read_fluid_slice(*in.snapshot, o.slice_normal, in.slice_at);
@@ -286,15 +295,16 @@ void make_plots(const PostOptions& o, const PlotInputs& in, const fs::path& dir,
     const auto trace = plane_trace(*in.nodes, s.normal_axis, s.at);
     write_npy(data / "trace.npy", trace.empty() ? nullptr : trace[0].data(), {trace.size(), 4});
     static constexpr const char* axis = "xyz";
-    run_plot(o, {"slice", "--speed", (data / "speed.npy").string(), "--trace",
+    jobs.push_back({"slice", "--speed", (data / "speed.npy").string(), "--trace",
                  (data / "trace.npy").string(), 
                  fmt::format("--extent={},{},{},{}", s.u0, s.u1, s.v0, s.v1),  // '=': values may start with '-'
  "--axes",
                  fmt::format("{},{}", axis[s.u_axis], axis[s.v_axis]), "--title",
                  fmt::format("|u| on {} = {:.4g} m ({})", axis[s.normal_axis], s.at,
                              in.snapshot->filename().string()),
-                 "--out", (plots / "fluid_slice.png").string()}, report);
+                 "--out", (plots / "fluid_slice.png").string()});
   }
+  run_plots(o, jobs, data / "jobs.txt", report);
   fs::remove_all(data);
 }
 
@@ -322,7 +332,8 @@ PostReport run_post(const PostOptions& o) {
 
   std::optional<fs::path> probe_file;
   std::optional<ProbeSeries> probes;
-  if (o.results && fs::is_regular_file(*o.results / "probes.csv")) {
+  // Only summary.json (the valve's events) and the pictures use the probes.
+  if ((o.summary || o.plots) && o.results && fs::is_regular_file(*o.results / "probes.csv")) {
     probe_file = *o.results / "probes.csv";
     probes = read_probes(*probe_file);
   }
@@ -343,11 +354,19 @@ PostReport run_post(const PostOptions& o) {
   SegmentFields segments;
   Eigen::Matrix3Xd last_X;
   VtpSeriesWriter vtp(model, o.compression);
-  for (const FrameSource& src : frames) {
+  // Each stage runs only for the outputs asked for: the .vtp series and summary.json need
+  // every chosen frame, elements.csv, the pictures and --export-network the last one only;
+  // the fibre (segment) fields feed the fibres .vtp and the summary alone.
+  const bool every_frame = o.vtk || o.summary;
+  const bool need_segments = o.vtk || o.summary;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const FrameSource& src = frames[i];
+    if (!every_frame && i + 1 < frames.size()) continue;
     last_X = load_positions(o, src, net, range);
     compute_element_fields(model, last_X, last);
-    compute_segment_fields(model, last_X, segments);
-    summaries.push_back(summarise_frame(model, last, segments, last_X, src.time, src.step));
+    ++report.computed;
+    if (need_segments) compute_segment_fields(model, last_X, segments);
+    if (o.summary) summaries.push_back(summarise_frame(model, last, segments, last_X, src.time, src.step));
     if (o.vtk) {
       const auto surface = fs::path("surface") / fmt::format("surface_{:09d}.vtp", src.step);
       const auto fibres = fs::path("fibres") / fmt::format("fibres_{:09d}.vtp", src.step);
@@ -367,7 +386,7 @@ PostReport run_post(const PostOptions& o) {
     write_pvd(out->dir() / "surface.pvd", surface_series);
     write_pvd(out->dir() / "fibres.pvd", fibre_series);
   }
-  if (o.csv) write_elements_csv(out->dir() / "elements.csv", net, last);
+  if (o.csv) write_elements_csv(out->dir() / "elements.csv", model, last);
   if (o.summary) {
     SummaryInput s;
     s.generator = o.generator;

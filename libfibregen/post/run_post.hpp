@@ -52,7 +52,9 @@ struct PostOptions {
 };
 
 struct PostReport {
-  std::size_t frames = 0;
+  std::size_t frames = 0;    // chosen
+  std::size_t computed = 0;  // frames whose fields were computed (only the last one where no
+                             // output asked for needs the others: no .vtp, no summary.json)
   std::vector<std::filesystem::path> written;  // relative to the destination
   std::vector<std::string> warnings;
 };

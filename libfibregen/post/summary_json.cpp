@@ -29,12 +29,28 @@ double region_max(const FrameSummary& s, const char* name) {
   return best;
 }
 
+// Fold-angle statistics of one region (fold_angle.hpp); null for a region without elements.
+json fold_stats(const FoldAngleStats& f) {
+  if (f.count == 0) return nullptr;
+  return {{"max", f.max}, {"p95", f.p95}, {"mean", f.mean}, {"fraction_above_30", f.fraction_above}};
+}
+static_assert(fold_angle_crimp_deg == 30.0, "the key \"fraction_above_30\" names the threshold");
+
+json fold_by_region(const FrameSummary& s) {
+  json j = json::object();
+  for (const auto& r : s.regions) j[r.region] = fold_stats(r.fold_angle);
+  return j;
+}
+
 json frame_json(const FrameSummary& s) {
   json regions = json::object();
   for (const auto& r : s.regions) {
     json q = json::object();
     for (std::size_t i = 0; i < r.names.size(); ++i) q[r.names[i]] = maximum(r.maxima[i], "element");
-    regions[r.region] = {{"elements", r.num_elements}, {"maxima", q}};
+    regions[r.region] = {{"elements", r.num_elements},
+                         {"maxima", q},
+                         {"fold_angle_deg", fold_stats(r.fold_angle)},
+                         {"reference_fold_angle_deg", fold_stats(r.reference_fold_angle)}};
   }
   json chords = json::object();
   for (const auto& c : s.chords)
@@ -46,7 +62,9 @@ json frame_json(const FrameSummary& s) {
           {"regions", regions},
           {"chords", chords},
           {"max_point_displacement", maximum(s.point_displacement, "point")},
-          {"max_node_displacement", maximum(s.node_displacement, "element")}};
+          {"max_node_displacement", maximum(s.node_displacement, "element")},
+          {"fold_angle_deg", fold_stats(s.fold_angle)},
+          {"reference_fold_angle_deg", fold_stats(s.reference_fold_angle)}};
 }
 
 }  // namespace
@@ -61,7 +79,9 @@ std::string summary_json_text(const SummaryInput& in) {
                       {"max_principal_green_strain", std::isfinite(e1) ? json(e1) : json(nullptr)},
                       {"max_fibre_strain", std::isfinite(f) ? json(f) : json(nullptr)},
                       {"max_point_displacement",
-                       s.point_displacement.index >= 0 ? json(s.point_displacement.value) : json(nullptr)}});
+                       s.point_displacement.index >= 0 ? json(s.point_displacement.value) : json(nullptr)},
+                      {"fold_angle_deg", fold_stats(s.fold_angle)},
+                      {"fold_angle_deg_by_region", fold_by_region(s)}});
   }
   json probes = nullptr;
   if (in.probe_file && in.valve) {

@@ -153,6 +153,7 @@ void VtpSeriesWriter::write_surface(const std::filesystem::path& file, const Ele
     }
     poly->GetCellData()->AddArray(region);
     poly->GetCellData()->AddArray(element);
+    set_float(poly->GetCellData(), "reference_fold_angle_deg", impl_->model.reference_fold_angle_deg.data(), n, 1);
   }
   if (n == 0) {
     float_points(poly, 0);

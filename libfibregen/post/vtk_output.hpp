@@ -19,7 +19,8 @@ enum class VtkCompression { none, lz4 };
 //
 // The rebuilt quads as polygons, 4 points per element (neighbours are rebuilt independently
 // and share no nodes): every surface_fields() quantity, normal, principal_direction,
-// green_strain (6 components xx yy zz xy yz xz), region and element id as cell data;
+// green_strain (6 components xx yy zz xy yz xz), reference_fold_angle_deg (at the network's
+// points, fold_angle.hpp), region and element id as cell data;
 // displacement as point data. Written atomically.
 void write_surface_vtp(const std::filesystem::path& file, const PostModel& model,
                        const ElementFields& fields, VtkCompression compression);

@@ -20,6 +20,13 @@ std::unique_ptr<TetherForces> make_tethers(const fg::Network& net, const Placeme
   return tethers;
 }
 
+std::unique_ptr<BeamForces> make_beams(const fg::Network& net, const Placement& at) {
+  if (net.beams.empty()) return nullptr;
+  auto beams = std::make_unique<BeamForces>();
+  beams->append(net.beams, at.point_offset);
+  return beams;
+}
+
 std::unique_ptr<PressureLoad> make_pressure_load(const fg::Network& net, const std::string& region,
                                                  const PressureRamp& ramp, PressureSide side,
                                                  PressureSplit split, const Placement& at) {
@@ -59,6 +66,11 @@ std::vector<fg::Index> apply_hold(fg::Network& net, Hold hold) {
   if (hold == Hold::all)
     std::erase_if(net.segments, [&](const fg::Segment& g) {
       return is_held[std::size_t(g.i)] && is_held[std::size_t(g.j)];
+    });
+  if (hold == Hold::all)  // a beam all of whose points are held can never bend
+    std::erase_if(net.beams, [&](const fg::Beam& b) {
+      return is_held[std::size_t(b.i)] && is_held[std::size_t(b.k)] && is_held[std::size_t(b.j)] &&
+             is_held[std::size_t(b.frame)];
     });
   for (fg::Index p = 0; p < net.num_points(); ++p)
     if (is_held[std::size_t(p)]) held.push_back(p);

@@ -4,6 +4,7 @@
 // are translated by `translate`. The builders return null for an empty set, so ForceSum
 // skips what a network does not have.
 
+#include "forces/beam_forces.hpp"
 #include "forces/pressure_load.hpp"
 #include "forces/spring_forces.hpp"
 #include "forces/tether_forces.hpp"
@@ -26,6 +27,9 @@ std::unique_ptr<SpringForces> make_springs(const fg::Network& net, const Placeme
 // The network's tethers; anchors move with the placement.
 std::unique_ptr<TetherForces> make_tethers(const fg::Network& net, const Placement& at = {});
 
+// The network's bending beams (fibregen's "bending"; none in the paper's model).
+std::unique_ptr<BeamForces> make_beams(const fg::Network& net, const Placement& at = {});
+
 // A pressure load on the elements of the named region. Throws fg::InputError naming the
 // region and the ones that exist if the network has no such region.
 std::unique_ptr<PressureLoad> make_pressure_load(const fg::Network& net, const std::string& region,
@@ -37,7 +41,8 @@ std::unique_ptr<PressureLoad> make_pressure_load(const fg::Network& net, const s
 //   none      none (the default)
 //   tethered  the tethered points, at their anchors: their tethers are removed
 //   all       every point (a rigid wall, e.g. a valve housing): its tethers are removed,
-//             and the segments between two held points, which could never stretch
+//             and the segments between two held points, which could never stretch, and
+//             the beams all of whose points are held
 enum class Hold { none, tethered, all };
 
 // Removes from `net` the springs that holding makes redundant (above) and returns the held

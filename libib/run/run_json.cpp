@@ -17,7 +17,8 @@ json structures_json(const SceneSetup& setup) {
                  {"points", p.net.num_points()},
                  {"segments", p.net.segments.size()},
                  {"elements", p.net.elements.size()},
-                 {"tethers", p.net.tethers.size()}});
+                 {"tethers", p.net.tethers.size()},
+                 {"beams", p.net.beams.size()}});
   return a;
 }
 

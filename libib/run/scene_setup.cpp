@@ -36,6 +36,7 @@ SceneSetup setup_scene(const Scene& scene) {
     if (springs && scene.mode == RunMode::statics) springs->set_tension_only(scene.statics.tension_only);
     s.forces.add(std::move(springs));
     s.forces.add(make_tethers(p.net, at));
+    s.forces.add(make_beams(p.net, at));
   }
   std::vector<PlacedNetworkRef> placed;  // placed already: identity placement
   for (const auto& p : s.structures) placed.push_back({&p.net, p.file.filename().string()});

@@ -19,6 +19,15 @@ StiffestSprings stiffest_springs(const fg::Network& net, const std::string& name
     if (g.stiffness > s.segment.stiffness)
       s.segment = {fmt::format("segment {} (points {}-{}) of {}", k, g.i, g.j, name), g.stiffness};
   }
+  // A beam of stiffness k_b acts like a segment of 4 k_b: on a straight chain the fastest
+  // mode, (-1)^n, has the force eigenvalue 16 k_b (the stencil (1, -4, 6, -4, 1)), against
+  // 4 s for segments of stiffness s.
+  for (std::size_t k = 0; k < net.beams.size(); ++k) {
+    const auto& b = net.beams[k];
+    if (4.0 * b.stiffness > s.segment.stiffness)
+      s.segment = {fmt::format("beam {} (points {}-{}-{}, as a segment of 4 k_b) of {}", k, b.i, b.k, b.j, name),
+                   4.0 * b.stiffness};
+  }
   for (std::size_t k = 0; k < net.tethers.size(); ++k) {
     const auto& t = net.tethers[k];
     if (t.stiffness > s.tether.stiffness)

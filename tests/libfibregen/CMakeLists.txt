@@ -5,6 +5,7 @@ ib_add_test(NAME test_atomic_file SOURCES network/test_atomic_file.cpp LIBS fg::
 # ibpost (issue 5)
 ib_add_test(NAME test_surface_strain SOURCES element/test_surface_strain.cpp LIBS fg::network)
 ib_add_test(NAME test_element_fields SOURCES post/test_element_fields.cpp LIBS fg::post)
+ib_add_test(NAME test_fold_angle SOURCES post/test_fold_angle.cpp LIBS fg::post)
 ib_add_test(NAME test_post_output SOURCES post/test_post_output.cpp LIBS fg::post VTK::IOXML nlohmann_json::nlohmann_json)
 # fibregen (issue 3)
 ib_add_test(NAME test_read_mesh SOURCES mesh/test_read_mesh.cpp LIBS fg::fibregen)

@@ -166,6 +166,34 @@ TEST_F(IbsolveCli, HeldTetheredPointsLiftTheTimeStepLimit) {
   EXPECT_GT(moved, 0.0);
 }
 
+TEST_F(IbsolveCli, BendingBeamsOfTheNetworkActInTheRun) {
+  // The prestressed sphere with beams across its elements (a1-c-a3 and b1-c-b3) that are
+  // curved at rest by 0.2 mm along their n (the fibres through the element centres are
+  // nearly straight): they bend every element from the start, so the run must differ from
+  // the same run without them, and run.json must count them.
+  ib::test::MembraneSpec spec;
+  spec.n = 6;
+  fg::Network net = ib::test::membrane_network(spec);
+  auto s = ib::test::membrane_scene(dir, net, 0.04, 16, 1e-4, 2e-3, 1e-3);
+  auto r = ibsolve(scene_arg() + " --fft-planning estimate -q -o " + quoted(dir / "plain"), dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const fg::Element& e : net.elements) {
+    const Eigen::Vector3d curved(0.0, 0.0, 2e-4);
+    net.beams.push_back({e.points[0], e.points[4], e.points[1], e.points[2], 0.05, curved});
+    net.beams.push_back({e.points[2], e.points[4], e.points[3], e.points[0], 0.05, curved});
+  }
+  s = ib::test::membrane_scene(dir, net, 0.04, 16, 1e-4, 2e-3, 1e-3);
+  r = ibsolve(scene_arg() + " --fft-planning estimate -q -o " + quoted(dir / "bent"), dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto run = json::parse(slurp(dir / "bent" / "run.json"));
+  EXPECT_EQ(run["structures"][0]["beams"], net.beams.size());
+  const auto plain = fg::read_frame(fg::list_frames(dir / "plain").back().path);
+  const auto bent = fg::read_frame(fg::list_frames(dir / "bent").back().path);
+  const double differ = (plain.points - bent.points).cwiseAbs().maxCoeff();
+  std::printf("    %zu beams: largest difference from the run without them %.3e m\n", net.beams.size(), differ);
+  EXPECT_GT(differ, 1e-9);
+}
+
 TEST_F(IbsolveCli, RunsIntoTheDefaultFolderAndResumes) {
   auto r = ibsolve(scene_arg() + " --fft-planning estimate --quiet", dir);
   ASSERT_EQ(r.code, 0) << r.output;

@@ -1,20 +1,25 @@
-// Network construction (Eq. 6, chords, tethers) on small meshes with numbers worked out by
-// hand, and the invariants: per region sum s r^2 = 2 E h A; per chord sum s l^2 = E_c A_c L;
-// fibre 1 and fibre 2 of each element meet at its centre.
+// Network construction (Eq. 6, chords, tethers, the bending beams of issue 8) on small meshes
+// with numbers worked out by hand, and the invariants: per region sum s r^2 = 2 E h A; per
+// chord sum s l^2 = E_c A_c L; fibre 1 and fibre 2 of each element meet at its centre.
 #include "construct/build_network.hpp"
 #include "construct/fibregen_config.hpp"
 #include "construct/segment_owner.hpp"
 #include "checks/mesh_checks.hpp"
+#include "checks/network_summary.hpp"
 #include "element/quad_reconstruction.hpp"
 #include "mesh/read_mesh.hpp"
 #include "mesh/triangle_split.hpp"
 #include "network/input_error.hpp"
 #include "../mesh/test_meshes.hpp"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <map>
 
 namespace fg {
 namespace {
@@ -347,6 +352,227 @@ TEST(FibregenConfig, ParsesAndRejects) {
   fails_with(R"({"chords": {}})", "surfaces: missing");
   fails_with(R"({"surfaces": {}, "tethers": {"a": {"stiffness": "big"}}})", "tethers.\"a\".stiffness: expected a number");
   fails_with(R"({"surfaces": )", "not valid JSON");
+}
+
+// ---- bending beams (issue 8) ----------------------------------------------------------------
+
+bool is_centre(const Network& n, Index p) {
+  return std::any_of(n.elements.begin(), n.elements.end(), [&](const Element& e) { return e.points[4] == p; });
+}
+
+Eigen::Vector3d X(const Network& n, Index p) { return n.points.col(p); }
+
+// The beam's frame (t, w, n) of network.hpp, recomputed from the points.
+Eigen::Matrix3d beam_frame(const Network& n, const Beam& b) {
+  const Eigen::Vector3d t = (X(n, b.j) - X(n, b.i)).normalized();
+  const Eigen::Vector3d r = X(n, b.frame) - X(n, b.k);
+  const Eigen::Vector3d w = (r - t.dot(r) * t).normalized();
+  Eigen::Matrix3d f;
+  f << t, w, t.cross(w);
+  return f;
+}
+
+TEST(BuildNetworkBeams, FlatGridCountsStiffnessAndStraightRest) {
+  // 4 x 3 quads of 2 mm (x) by 1 mm (y), bending 2: 2 beams per element (24) and one per
+  // interior edge (3*3 vertical + 4*2 horizontal = 17) -> 41. Fibre 1 runs along y: l = 1 mm,
+  // width A/l = 2 mm, ds = l/2; fibre 2 along x: l = 2 mm, width 1 mm, ds = 1 mm; cross beams
+  // (centre - midpoint - centre) have the same ds on a uniform grid.
+  const double hx = 2e-3, hy = 1e-3, D = 2 * E * h * h * h / 12;
+  const double k_y = D * hx / std::pow(hy / 2, 3), k_x = D * hy / std::pow(hx / 2, 3);
+  const QuadMesh mesh = test::grid_mesh(4, 3, hx, hy);
+  const Network n = build(mesh, parse_fibregen_config(
+      R"({"surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4, "bending": 2}}})", "test.json"));
+  ASSERT_EQ(n.beams.size(), 41u);
+  int element_beams = 0;
+  double max_rest = 0, max_stiffness_error = 0;
+  for (const Beam& b : n.beams) {
+    const Eigen::Vector3d t = X(n, b.j) - X(n, b.i);
+    const bool along_y = std::abs(t.y()) > std::abs(t.x());
+    const double k = along_y ? k_y : k_x;
+    max_stiffness_error = std::max(max_stiffness_error, std::abs(b.stiffness - k) / k);
+    max_rest = std::max(max_rest, b.rest_curvature.norm());
+    element_beams += is_centre(n, b.k);
+    // k halfway between i and j, the frame point off the line.
+    EXPECT_LT((X(n, b.k) - (X(n, b.i) + X(n, b.j)) / 2).norm(), 1e-15);
+    EXPECT_GT((X(n, b.frame) - X(n, b.k)).cross(t.normalized()).norm(), 0.4e-3);
+  }
+  std::printf("flat grid beams: k_b (y) %.6g, (x) %.6g N/m, max relative stiffness error %.2e, max |C| %.2e m\n",
+              k_y, k_x, max_stiffness_error, max_rest);
+  EXPECT_EQ(element_beams, 24);
+  EXPECT_LT(max_stiffness_error, 1e-12);
+  // Rounding only: a few ulp of the largest coordinate (8 mm); a bend of radius 1 m would give
+  // |C| = ds^2/R = 2.5e-7 m.
+  EXPECT_LT(max_rest, 8 * std::numeric_limits<double>::epsilon() * 8e-3);
+  const auto lines = summary_lines(n, summarize_network(n));
+  EXPECT_NE(lines[0].find(", 41 beams"), std::string::npos) << lines[0];
+  EXPECT_NE(lines.back().find("bending beam stiffness"), std::string::npos) << lines.back();
+}
+
+TEST(BuildNetworkBeams, BendingZeroOrUnsetGivesNoBeams) {
+  const QuadMesh mesh = test::grid_mesh(3, 2, 1e-3, 1e-3);
+  EXPECT_TRUE(build(mesh, config()).beams.empty());
+  const Network n = build(mesh, parse_fibregen_config(
+      R"({"surfaces": {"*": {"E": 1, "thickness": 1, "bending": 0, "bending_rest": "flat"}}})", "test.json"));
+  EXPECT_TRUE(n.beams.empty());
+  EXPECT_EQ(summary_lines(n, summarize_network(n))[0].find("beams"), std::string::npos);
+}
+
+TEST(BuildNetworkBeams, CrossBeamToARegionWithoutBendingHasHalfTheModulus) {
+  // Two unit quads side by side, only "anterior" (quad 0) bends: its 2 element beams and the
+  // cross beam over the shared edge x = 1, with the mean EI = (EI + 0)/2 and ds = 1/2.
+  QuadMesh mesh = test::grid_mesh(2, 1, 1, 1);
+  mesh.surface_names = {"anterior", "posterior"};
+  mesh.quad_surface = {0, 1};
+  const Network n = build(mesh, parse_fibregen_config(
+      R"({"surfaces": {"anterior": {"E": 12, "thickness": 1, "bending": 1, "bending_rest": "flat"},
+                       "posterior": {"E": 12, "thickness": 1}}})", "c.json"));
+  ASSERT_EQ(n.beams.size(), 3u);
+  const double EI = 12.0 / 12 * 1 * 1;  // D = E h^3 / 12 = 1, width = A / l = 1
+  EXPECT_NEAR(n.beams[0].stiffness, EI / 0.125, 1e-12);
+  EXPECT_NEAR(n.beams[1].stiffness, EI / 0.125, 1e-12);
+  EXPECT_NEAR(n.beams[2].stiffness, EI / 2 / 0.125, 1e-12);
+  EXPECT_EQ(n.beams[2].i, n.elements[0].points[4]);
+  EXPECT_EQ(n.beams[2].k, n.elements[0].points[3]);  // b3 of quad 0 = b1 of quad 1
+  EXPECT_EQ(n.beams[2].j, n.elements[1].points[4]);
+  EXPECT_EQ(n.beams[2].frame, n.elements[0].points[0]);
+}
+
+TEST(BuildNetworkBeams, CylinderInitialRestCurvatureAndFlat) {
+  // n = 32 quads around a circle of R = 5 mm, 3 along H = 6 mm. Around the circle the fibre
+  // line alternates edge midpoints m (radius R) and centres c (radius R cos(pi/n)), spaced
+  // ds = R sin(pi/n). Within an element the line is straight (c = (b1 + b3)/2): C = 0; at m the
+  // polygon turns by 2 pi/n: C = c + c' - 2 m = -2 R sin^2(pi/n) radially = 2 ds^2/R, so the
+  // mean over the line is ds^2/R, the continuous circle's |X''| ds^2.
+  const int nc = 32, nz = 3;
+  const double R = 5e-3, H = 6e-3, ds = R * std::sin(std::numbers::pi / nc);
+  const QuadMesh mesh = test::cylinder_mesh(nc, nz, R, H);
+  const std::string cfg = R"({"surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4, "bending": 1, "bending_rest": ")";
+  const Network n = build(mesh, parse_fibregen_config(cfg + R"(initial"}}})", "test.json"));
+  // 2 per element, the n (nz - 1) interior circumferential edges, all n nz axial edges (the seam too).
+  ASSERT_EQ(n.beams.size(), static_cast<std::size_t>(2 * nc * nz + nc * (nz - 1) + nc * nz));
+  double sum_around = 0, max_ct = 0, max_straight = 0, max_frame_error = 0, min_cn = 1e9, max_cn = 0, min_n_share = 1;
+  int around = 0, cross = 0;
+  for (const Beam& b : n.beams) {
+    const Eigen::Matrix3d f = beam_frame(n, b);
+    const Eigen::Vector3d C = X(n, b.i) - 2 * X(n, b.k) + X(n, b.j);
+    max_frame_error = std::max(max_frame_error, (f * b.rest_curvature - C).norm() / (ds * ds / R));
+    if (std::abs(f.col(0).z()) > 0.5 || is_centre(n, b.k)) {  // axial, or within an element: straight
+      max_straight = std::max(max_straight, b.rest_curvature.norm());
+      if (std::abs(f.col(0).z()) < 0.5) {
+        ++around;
+        sum_around += b.rest_curvature.norm();
+      }
+      continue;
+    }
+    ++around;
+    ++cross;
+    sum_around += b.rest_curvature.norm();
+    max_ct = std::max(max_ct, std::abs(b.rest_curvature.x()));
+    // The component normal to the surface: along the radius at m, pointing inwards.
+    const Eigen::Vector3d radial(X(n, b.k).x(), X(n, b.k).y(), 0);
+    const double normal = -C.dot(radial.normalized());
+    min_cn = std::min(min_cn, normal);
+    max_cn = std::max(max_cn, normal);
+    // How much of C the frame's n (= t x w, w from the frame point) carries; the rest is in w,
+    // as w leans off the tangent plane where X_frame - m dips below it.
+    min_n_share = std::min(min_n_share, std::abs(b.rest_curvature.z()) / b.rest_curvature.norm());
+    EXPECT_NEAR(b.rest_curvature.norm(), 2 * ds * ds / R, 1e-9 * ds * ds / R);
+  }
+  const double mean = sum_around / around;
+  std::printf("cylinder beams (n = %d, R = %g m, ds = %.6g m): cross beams |C| normal to the surface %.9g .. %.9g "
+              "(expected 2 ds^2/R = %.9g), mean |C| around %.9g (ds^2/R = %.9g), max |C.t| %.2e, max |C| of "
+              "straight beams %.2e, frame round trip %.2e, min |C.n|/|C| %.6f\n",
+              nc, R, ds, min_cn, max_cn, 2 * ds * ds / R, mean, ds * ds / R, max_ct, max_straight, max_frame_error,
+              min_n_share);
+  EXPECT_EQ(cross, nc * nz);
+  EXPECT_EQ(around, 2 * nc * nz);
+  EXPECT_NEAR(min_cn, 2 * ds * ds / R, 1e-9 * ds * ds / R);
+  EXPECT_NEAR(max_cn, 2 * ds * ds / R, 1e-9 * ds * ds / R);
+  EXPECT_NEAR(mean, ds * ds / R, 1e-9 * ds * ds / R);
+  EXPECT_LT(max_ct, 1e-12 * ds * ds / R);
+  EXPECT_LT(max_straight, 1e-12 * ds * ds / R);
+  EXPECT_LT(max_frame_error, 1e-12);
+
+  const Network flat = build(mesh, parse_fibregen_config(cfg + R"(flat"}}})", "test.json"));
+  ASSERT_EQ(flat.beams.size(), n.beams.size());
+  for (std::size_t k = 0; k < flat.beams.size(); ++k) {
+    EXPECT_EQ(flat.beams[k].rest_curvature, Eigen::Vector3d::Zero());
+    EXPECT_EQ(flat.beams[k].stiffness, n.beams[k].stiffness);
+  }
+}
+
+TEST(BuildNetworkBeams, UnstructuredMeshesCountAndFrameRoundTrip) {
+  // A jittered grid and a triangle mesh split into quads (where fibres switch family across
+  // edges): 2 beams per quad plus one per edge shared by two quads (counted here from the mesh
+  // itself); element beams k_b = D (A/l) / (l/2)^3; with "initial" the stored C, turned back
+  // by the frame of network.hpp, is X_i - 2 X_k + X_j of the points.
+  QuadMesh split;
+  split.nodes.resize(3, 5);
+  split.nodes << 0, 1, 1, 0, 0.5, 0, 0, 1, 1, 0.5, 0, 0, 0, 0, 0.1;
+  split.surface_names = {"fan"};
+  split_triangles_into_quads(split, {{{0, 1, 4}, 0}, {{1, 2, 4}, 0}, {{2, 3, 4}, 0}, {{3, 0, 4}, 0}});
+  const double D = E * h * h * h / 12;
+  for (const QuadMesh& mesh : {test::grid_mesh(6, 5, 1e-3, 1.2e-3, 0.3), split}) {
+    std::map<std::pair<MeshIndex, MeshIndex>, int> quads_of_edge;
+    for (MeshIndex q = 0; q < mesh.num_quads(); ++q)
+      for (int a = 0; a < 4; ++a) {
+        const MeshIndex u = mesh.quads(a, q), v = mesh.quads((a + 1) % 4, q);
+        ++quads_of_edge[{std::min(u, v), std::max(u, v)}];
+      }
+    std::size_t interior = 0;
+    for (const auto& [edge, count] : quads_of_edge) interior += count == 2;
+    const Network n = build(mesh, parse_fibregen_config(
+        R"({"surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4, "bending": 1}}})", "test.json"));
+    ASSERT_EQ(n.beams.size(), 2 * n.elements.size() + interior);
+    double frame_error = 0, stiffness_error = 0, max_C = 0;
+    for (std::size_t b = 0; b < n.beams.size(); ++b) {
+      const Beam& beam = n.beams[b];
+      const Eigen::Vector3d C = X(n, beam.i) - 2 * X(n, beam.k) + X(n, beam.j);
+      max_C = std::max(max_C, C.norm());
+      frame_error = std::max(frame_error, (beam_frame(n, beam) * beam.rest_curvature - C).norm());
+      // Element beams: midpoint - centre - midpoint; cross beams: centre - midpoint - centre.
+      const bool element_beam = is_centre(n, beam.k);
+      EXPECT_EQ(is_centre(n, beam.i), !element_beam) << "beam " << b;
+      EXPECT_EQ(is_centre(n, beam.j), !element_beam) << "beam " << b;
+      if (!element_beam) continue;
+      const Element& e = *std::find_if(n.elements.begin(), n.elements.end(),
+                                       [&](const Element& el) { return el.points[4] == beam.k; });
+      const double l = (X(n, beam.j) - X(n, beam.i)).norm(), k = D * e.area / l / std::pow(l / 2, 3);
+      stiffness_error = std::max(stiffness_error, std::abs(beam.stiffness - k) / k);
+    }
+    std::printf("unstructured beams: %zu quads, %zu interior edges, %zu beams, max |C| %.3e m, frame round trip "
+                "%.2e m, element-beam stiffness error %.2e\n", n.elements.size(), interior, n.beams.size(), max_C,
+                frame_error, stiffness_error);
+    EXPECT_LT(frame_error, 1e-12 * max_C);
+    EXPECT_LT(stiffness_error, 1e-12);
+  }
+}
+
+TEST(BuildNetworkBeams, ConfigKeysParseRoundTripAndReject) {
+  const FibregenConfig c = parse_fibregen_config(
+      R"({"surfaces": {"a": {"E": 1, "thickness": 1, "bending": 0.5, "bending_rest": "flat"}, "*": {"E": 1, "thickness": 1}}})",
+      "b.json");
+  EXPECT_EQ(c.surfaces[0].bending, 0.5);
+  EXPECT_EQ(c.surfaces[0].bending_rest, BendingRest::flat);
+  EXPECT_EQ(c.surfaces[1].bending, 0.0);
+  EXPECT_EQ(c.surfaces[1].bending_rest, BendingRest::initial);
+  const std::string resolved = resolved_config_json(c);
+  EXPECT_NE(resolved.find(R"("bending":0.5,"bending_rest":"flat")"), std::string::npos) << resolved;
+  EXPECT_EQ(resolved_config_json(parse_fibregen_config(resolved, "r.json")), resolved);
+  auto fails_with = [](const std::string& surface, const std::string& needle) {
+    const std::string text = R"({"surfaces": {"a": {"E": 1, "thickness": 1, )" + surface + "}}}";
+    try {
+      parse_fibregen_config(text, "bad.json");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  fails_with(R"("bending": -1)", R"(bad.json: surfaces."a".bending: expected a number >= 0, got -1)");
+  fails_with(R"("bending": "stiff")", R"(bad.json: surfaces."a".bending: expected a number >= 0, got "stiff")");
+  fails_with(R"("bending_rest": "curved")",
+             R"(bad.json: surfaces."a".bending_rest: expected "initial" or "flat", got "curved")");
+  fails_with(R"("bending_rest": 1)", R"(bad.json: surfaces."a".bending_rest: expected a string, got 1)");
 }
 
 TEST(FibregenConfig, GlobMatching) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -87,6 +88,14 @@ json example_network() {
   })");
 }
 
+// The example with two bending beams (issue 8) along its element's fibres: a1-c-a3 framed by
+// b1, b1-c-b3 framed by a1; the second curved at rest.
+json example_with_beams() {
+  json j = example_network();
+  j["beams"] = json::parse(R"([[0, 4, 1, 2, 2.5, 0.0, 0.0, 0.0], [2, 4, 3, 0, 2.5, 1.0e-4, -2.0e-4, 0.0]])");
+  return j;
+}
+
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 void expect_same_bits(double a, double b, const std::string& what) {
@@ -145,6 +154,16 @@ void expect_identical(const Network& a, const Network& b) {
       expect_same_bits(a.tethers[k].anchor[m], b.tethers[k].anchor[m], "tethers.anchor");
     expect_same_bits(a.tethers[k].stiffness, b.tethers[k].stiffness, "tethers.stiffness");
   }
+  ASSERT_EQ(a.beams.size(), b.beams.size());
+  for (std::size_t k = 0; k < a.beams.size(); ++k) {
+    EXPECT_EQ(a.beams[k].i, b.beams[k].i);
+    EXPECT_EQ(a.beams[k].k, b.beams[k].k);
+    EXPECT_EQ(a.beams[k].j, b.beams[k].j);
+    EXPECT_EQ(a.beams[k].frame, b.beams[k].frame);
+    expect_same_bits(a.beams[k].stiffness, b.beams[k].stiffness, "beams.stiffness");
+    for (int m = 0; m < 3; ++m)
+      expect_same_bits(a.beams[k].rest_curvature[m], b.beams[k].rest_curvature[m], "beams.rest_curvature");
+  }
 }
 
 // Values that defeat a careless number formatter: not exact in binary, the extremes of the
@@ -182,6 +201,11 @@ Network awkward_network() {
   net.materials[0].E = 5.4e6 + 0.1;
   net.chords[0].area = 0.1 * 0.1;
   net.source.generator = "fibregen \"quoted\" \\ tab\t ünïcode";
+  // Beams with awkward numbers; the last point index (20) needs a two-byte CBOR integer.
+  using limits = std::numeric_limits<double>;
+  net.beams = {{0, 4, 1, 2, 1e-300, Eigen::Vector3d(-0.0, 1.0 / 3.0, -2.5e-310)},
+               {2, 4, 3, 20, limits::denorm_min(), Eigen::Vector3d(0.1, 0.0, -1e23)},
+               {20, 5, 6, 19, 5.4e6 + 0.1, Eigen::Vector3d(-limits::max(), limits::min(), 9007199254740993.0)}};
   return net;
 }
 
@@ -197,6 +221,7 @@ TEST_F(NetworkIo, ReadsTheDocumentedExample) {
   ASSERT_EQ(net.tethers.size(), 1u);
   EXPECT_EQ(net.tethers[0].point, 6);
   EXPECT_EQ(json::parse(net.source.config), example_network()["source"]["config"]);
+  EXPECT_TRUE(net.beams.empty());  // "beams" is optional: absent = no bending
   // The example obeys the leaflet invariant sum s r^2 = 2 E h A_E over its element's segments.
   double sum = 0;
   for (int k = 0; k < 4; ++k) sum += net.segments[k].stiffness * std::pow(net.segments[k].rest_length, 2);
@@ -272,6 +297,141 @@ TEST_F(NetworkIo, EmptyConfigIsOmittedAndReadBackEmpty) {
   std::ifstream in(file("net.json"));
   EXPECT_FALSE(json::parse(in)["source"].contains("config"));
   EXPECT_EQ(read_network(file("net.json")).source.config, "");
+}
+
+// ---- beams (issue 8): optional, written only when there are any ---------------------------
+
+TEST_F(NetworkIo, FileWithoutBeamsReadsAsNoBeams) {
+  write_text(file("net.json"), example_network().dump());
+  EXPECT_TRUE(read_network(file("net.json")).beams.empty());
+  write_bytes(file("net.cbor"), json::to_cbor(example_network()));
+  EXPECT_TRUE(read_network(file("net.cbor")).beams.empty());
+}
+
+TEST_F(NetworkIo, ReadsBeams) {
+  for (const char* name : {"net.json", "net.cbor"}) {
+    if (std::string(name) == "net.json")
+      write_text(file(name), example_with_beams().dump());
+    else
+      write_bytes(file(name), json::to_cbor(example_with_beams()));
+    const Network net = read_network(file(name));
+    ASSERT_EQ(net.beams.size(), 2u) << name;
+    const Beam& b = net.beams[1];
+    EXPECT_EQ((std::array<Index, 4>{b.i, b.k, b.j, b.frame}), (std::array<Index, 4>{2, 4, 3, 0})) << name;
+    EXPECT_EQ(b.stiffness, 2.5) << name;
+    EXPECT_EQ(b.rest_curvature, Eigen::Vector3d(1.0e-4, -2.0e-4, 0.0)) << name;
+  }
+}
+
+TEST_F(NetworkIo, NoBeamsWritesNoBeamsField) {
+  Network net = awkward_network();
+  net.beams.clear();
+  write_network(file("net.json"), net);
+  write_network(file("net.cbor"), net);
+  std::ifstream text(file("net.json"));
+  EXPECT_FALSE(json::parse(text).contains("beams"));
+  std::ifstream cbor(file("net.cbor"), std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(cbor)), {});
+  EXPECT_EQ(bytes.at(0), 0xa0 + 11);  // a map of the 11 required fields
+  EXPECT_FALSE(json::from_cbor(bytes).contains("beams"));
+  EXPECT_TRUE(read_network(file("net.cbor")).beams.empty());
+}
+
+TEST_F(NetworkIo, BeamsAreWrittenOnePerLineAfterTheTethers) {
+  write_text(file("in.json"), example_with_beams().dump());
+  write_network(file("net.json"), read_network(file("in.json")));
+  std::ifstream in(file("net.json"));
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string tail =
+      "  \"tethers\": [\n"
+      "    [6, 5e-04, 5e-04, -0.01, 1e+05]\n"
+      "  ],\n"
+      "  \"beams\": [\n"
+      "    [0, 4, 1, 2, 2.5, 0.0, 0.0, 0.0],\n"
+      "    [2, 4, 3, 0, 2.5, 1e-04, -2e-04, 0.0]\n"
+      "  ]\n"
+      "}\n";
+  ASSERT_GE(text.size(), tail.size());
+  EXPECT_EQ(text.substr(text.size() - tail.size()), tail);
+}
+
+TEST_F(NetworkIo, DuplicateBeamsFieldIsRefused) {
+  std::string text = example_with_beams().dump();
+  text.insert(1, R"("beams": [], )");
+  write_text(file("net.json"), text);
+  const auto msg = read_error(file("net.json"));
+  EXPECT_EQ(msg, file("net.json").string() + ": beams: this field appears more than once");
+}
+
+TEST_F(NetworkIo, NonFiniteBeamNumbersAreRefused) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    std::string pointer;
+    double value;
+    std::string says;
+  };
+  for (const Case& c : std::vector<Case>{{"/beams/1/4", inf, "beams[1][4]: stiffness must be finite, got inf"},
+                                         {"/beams/1/4", nan, "beams[1][4]: stiffness must be finite, got nan"},
+                                         {"/beams/0/5", nan, "beams[0][5]: rest curvature component must be finite, got nan"},
+                                         {"/beams/1/7", -inf, "beams[1][7]: rest curvature component must be finite, got -inf"}}) {
+    json j = example_with_beams();
+    j[json::json_pointer(c.pointer)] = c.value;
+    write_bytes(file("net.cbor"), json::to_cbor(j));
+    EXPECT_EQ(read_error(file("net.cbor")), file("net.cbor").string() + ": " + c.says);
+  }
+}
+
+// The example's CBOR with "beams" appended as an array header claiming `claimed` entries
+// (0x9b + uint64) followed by the bytes of one beam.
+std::vector<std::uint8_t> cbor_with_beams_claiming(std::uint64_t claimed) {
+  auto bytes = json::to_cbor(example_network());
+  bytes[0] = static_cast<std::uint8_t>(bytes[0] + 1);  // map of n+1 entries (n < 23)
+  const std::string key = "beams";
+  bytes.push_back(static_cast<std::uint8_t>(0x60 + key.size()));
+  bytes.insert(bytes.end(), key.begin(), key.end());
+  bytes.push_back(0x9b);
+  for (int shift = 56; shift >= 0; shift -= 8) bytes.push_back(static_cast<std::uint8_t>(claimed >> shift));
+  const auto beam = json::to_cbor(example_with_beams()["beams"][0]);
+  bytes.insert(bytes.end(), beam.begin(), beam.end());
+  return bytes;
+}
+
+TEST_F(NetworkIo, HugeCborBeamsHeaderIsRefusedBeforeAllocating) {
+  // 1e12 beams would be 72 TB: believing the header would throw bad_alloc, not this.
+  write_bytes(file("net.cbor"), cbor_with_beams_claiming(1'000'000'000'000));
+  const auto msg = read_error(file("net.cbor"));
+  EXPECT_EQ(msg.rfind(file("net.cbor").string() + ": beams: claims 1000000000000 entries, more than the file's ", 0), 0u)
+      << msg;
+}
+
+TEST_F(NetworkIo, TruncatedCborBeamsAreRefused) {
+  // A claim the file's size allows but its bytes do not hold: the reserve is capped by the
+  // file size (9 bytes per beam at least), then the parse runs out of input.
+  const auto probe = cbor_with_beams_claiming(0);
+  write_bytes(file("net.cbor"), cbor_with_beams_claiming(probe.size() - 1));
+  const auto msg = read_error(file("net.cbor"));
+  EXPECT_EQ(msg.rfind(file("net.cbor").string() + ": beams[1]: not valid CBOR: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find("unexpected end of input"), std::string::npos) << msg;
+  // And a beam cut short inside its last number (c_n, a float32: 0.0).
+  auto bytes = cbor_with_beams_claiming(1);
+  bytes.resize(bytes.size() - 3);
+  write_bytes(file("short.cbor"), bytes);
+  const auto short_msg = read_error(file("short.cbor"));
+  EXPECT_EQ(short_msg.rfind(file("short.cbor").string() + ": beams[0][7]: not valid CBOR: ", 0), 0u) << short_msg;
+  EXPECT_NE(short_msg.find("unexpected end of input"), std::string::npos) << short_msg;
+}
+
+TEST_F(NetworkIo, WriteRefusesAnInvalidBeam) {
+  Network net = awkward_network();
+  net.beams[2].stiffness = 0.0;
+  try {
+    write_network(file("net.json"), net);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("beams[2][4]: stiffness must be > 0, got 0"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(file("net.json")));
 }
 
 TEST_F(NetworkIo, IntegersAreAcceptedWhereNumbersAreExpected) {
@@ -464,9 +624,22 @@ std::ostream& operator<<(std::ostream& os, const BadCase& c) { return os << c.na
 
 class BadNetworkFile : public NetworkIo, public ::testing::WithParamInterface<BadCase> {};
 
+// Writes `j` with the change of case `c` as JSON and as CBOR and checks that both are refused
+// with a message that starts with the file and the path and contains the phrase.
+void expect_refused(const std::array<fs::path, 2>& files, json j, const BadCase& c);
+
 TEST_P(BadNetworkFile, IsRefusedNamingFileAndPath) {
-  const BadCase& c = GetParam();
-  json j = example_network();
+  expect_refused({file("net.json"), file("net.cbor")}, example_network(), GetParam());
+}
+
+// The same for the rules of "beams", on the example with two beams.
+class BadBeamsFile : public BadNetworkFile {};
+
+TEST_P(BadBeamsFile, IsRefusedNamingFileAndPath) {
+  expect_refused({file("net.json"), file("net.cbor")}, example_with_beams(), GetParam());
+}
+
+void expect_refused(const std::array<fs::path, 2>& files, json j, const BadCase& c) {
   const json::json_pointer ptr(c.pointer);
   switch (c.op) {
     case BadCase::set: j[ptr] = c.value; break;
@@ -479,8 +652,7 @@ TEST_P(BadNetworkFile, IsRefusedNamingFileAndPath) {
     }
   }
   const std::string prefix = c.path.empty() ? ": " : ": " + c.path + ": ";
-  for (const char* name : {"net.json", "net.cbor"}) {
-    const fs::path f = file(name);
+  for (const fs::path& f : files) {
     if (f.extension() == ".json")
       write_text(f, j.dump());
     else
@@ -557,6 +729,39 @@ std::vector<BadCase> bad_cases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Rules, BadNetworkFile, ::testing::ValuesIn(bad_cases()),
+                         [](const auto& info) { return info.param.name; });
+
+std::vector<BadCase> bad_beam_cases() {
+  using B = BadCase;
+  const std::string shape = "expected an array of 8 values [i, k, j, frame, stiffness, c_t, c_w, c_n], ";
+  return {
+      // shapes and types
+      {"BeamWithSevenEntries", "/beams/1", B::set, {2, 4, 3, 0, 2.5, 0.0, 0.0}, "beams[1]", shape + "got 7 entries"},
+      {"BeamWithNineEntries", "/beams/0", B::set, {0, 4, 1, 2, 2.5, 0.0, 0.0, 0.0, 0.0}, "beams[0]", shape + "got "},
+      {"BeamIsANumber", "/beams/1", B::set, 3.0, "beams[1]", "expected an array of 8 values"},
+      {"BeamsIsAnObject", "/beams", B::set, json::object(), "beams", "expected an array, got an object"},
+      {"BeamIndexIsFractional", "/beams/0/1", B::set, 4.5, "beams[0][1]", "expected an integer index, got 4.5"},
+      {"BeamFrameIsNull", "/beams/1/3", B::set, nullptr, "beams[1][3]", "expected an integer index, got null"},
+      {"BeamStiffnessIsAString", "/beams/1/4", B::set, "2.5", "beams[1][4]", "expected a number, got the string \"2.5\""},
+      {"BeamCurvatureIsBool", "/beams/0/6", B::set, false, "beams[0][6]", "expected a number, got false"},
+      // indices in range, each of the four
+      {"BeamIOutOfRange", "/beams/1/0", B::set, 7, "beams[1][0]", "point index must be in [0, 7), got 7"},
+      {"BeamKOutOfRange", "/beams/1/1", B::set, 70, "beams[1][1]", "point index must be in [0, 7), got 70"},
+      {"BeamJNegative", "/beams/0/2", B::set, -1, "beams[0][2]", "point index must be in [0, 7), got -1"},
+      {"BeamFrameOutOfRange", "/beams/0/3", B::set, 7, "beams[0][3]", "point index must be in [0, 7), got 7"},
+      {"BeamPointHuge", "/beams/0/0", B::set, std::uint64_t{1} << 63, "beams[0][0]", "integer 9223372036854775808 is too large"},
+      // four distinct points
+      {"BeamFrameOnAnEnd", "/beams/0/3", B::set, 0, "beams[0]",
+       "the 4 points [i, k, j, frame] must be distinct, got [0, 4, 1, 0]"},
+      {"BeamEndsEqual", "/beams/1/2", B::set, 2, "beams[1]",
+       "the 4 points [i, k, j, frame] must be distinct, got [2, 4, 2, 0]"},
+      // stiffness > 0 (curvature may be zero or negative: example_with_beams has both)
+      {"BeamZeroStiffness", "/beams/1/4", B::set, 0.0, "beams[1][4]", "stiffness must be > 0, got 0"},
+      {"BeamNegativeStiffness", "/beams/0/4", B::set, -2.5, "beams[0][4]", "stiffness must be > 0, got -2.5"},
+  };
+}
+
+INSTANTIATE_TEST_SUITE_P(Rules, BadBeamsFile, ::testing::ValuesIn(bad_beam_cases()),
                          [](const auto& info) { return info.param.name; });
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -61,12 +62,13 @@ struct Stretched {
 TEST(ElementsCsv, ExactColumnsAndRoundTripNumbers) {
   const Stretched s;
   const auto dir = scratch("csv");
-  write_elements_csv(dir / "elements.csv", s.net, s.fields);
+  write_elements_csv(dir / "elements.csv", s.model, s.fields);
   std::ifstream in(dir / "elements.csv");
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "element,region,area,principal_green_strain,principal_stretch,principal_eng_strain,"
-                  "fibre1_strain,fibre2_strain,fibre1_piola,fibre2_piola");
+                  "fibre1_strain,fibre2_strain,fibre1_piola,fibre2_piola,fold_angle_deg,"
+                  "reference_fold_angle_deg");
   std::size_t rows = 0;
   while (std::getline(in, line)) {
     std::stringstream row(line);
@@ -79,6 +81,13 @@ TEST(ElementsCsv, ExactColumnsAndRoundTripNumbers) {
     EXPECT_EQ(region, "leaflet");
     EXPECT_EQ(std::stod(area), s.fields.area[rows]);  // bit for bit
     EXPECT_EQ(std::stod(e1), s.fields.principal_green_strain[rows]);
+    std::string rest, fold, reference;  // the two last columns
+    for (int c = 0; c < 6; ++c) std::getline(row, rest, ',');
+    std::getline(row, fold, ',');
+    std::getline(row, reference, ',');
+    EXPECT_EQ(std::stod(fold), s.fields.fold_angle_deg[rows]);
+    EXPECT_EQ(std::stod(reference), s.model.reference_fold_angle_deg[rows]);
+    EXPECT_FALSE(std::getline(row, rest, ','));
     ++rows;
   }
   EXPECT_EQ(rows, s.net.elements.size());
@@ -105,6 +114,20 @@ TEST(SummaryJson, HoldsRegionMaximaAndProbes) {
   EXPECT_NEAR(e1["max"].get<double>(), (1.2 * 1.2 - 1) / 2, 1e-13);
   EXPECT_EQ(e1["position"].size(), 3u);
   EXPECT_EQ(j["frame"]["step"], 3);
+  // Fold angles (crimping): the planar net stays flat under an in-plane stretch.
+  for (const auto* fold : {&j["frame"]["regions"]["leaflet"]["fold_angle_deg"],
+                           &j["frame"]["regions"]["leaflet"]["reference_fold_angle_deg"],
+                           &j["frame"]["fold_angle_deg"], &j["frame"]["reference_fold_angle_deg"],
+                           &j["frames"][0]["fold_angle_deg"],
+                           &j["frames"][0]["fold_angle_deg_by_region"]["leaflet"]}) {
+    ASSERT_TRUE(fold->is_object()) << *fold;
+    for (const char* key : {"max", "p95", "mean", "fraction_above_30"}) {
+      ASSERT_TRUE(fold->contains(key)) << key;
+      EXPECT_LT(std::abs((*fold)[key].get<double>()), 1e-12) << key;
+    }
+  }
+  EXPECT_TRUE(j["frame"]["regions"]["leaflet"]["maxima"].contains("fold_angle_deg"));
+  EXPECT_TRUE(j["frames"][0].contains("max_principal_green_strain"));  // older keys unchanged
   EXPECT_EQ(j["probes"]["peak_pressure_difference"]["value"], -30);
   EXPECT_EQ(j["probes"]["peak_pressure_difference"]["time"], 1);
   // Threshold 0.4 (10 % of 4): opens between t = 0 and 1 at 0.2, closes between 3 and 4 at 3.6.
@@ -169,6 +192,10 @@ TEST(VtkOutput, SurfaceAndFibresReadBack) {
     EXPECT_LT((Eigen::Vector3d(x[0], x[1], x[2]) - s.fields.nodes[2][3]).norm(), 1e-9);
     ASSERT_NE(surface->GetPointData()->GetArray("displacement"), nullptr);
     ASSERT_NE(surface->GetCellData()->GetArray("green_strain"), nullptr);
+    ASSERT_NE(surface->GetCellData()->GetArray("fold_angle_deg"), nullptr);
+    ASSERT_NE(surface->GetCellData()->GetArray("reference_fold_angle_deg"), nullptr);
+    EXPECT_EQ(surface->GetCellData()->GetArray("reference_fold_angle_deg")->GetTuple1(n - 1),
+              static_cast<float>(s.model.reference_fold_angle_deg[n - 1]));
     EXPECT_EQ(surface->GetCellData()->GetArray("green_strain")->GetNumberOfComponents(), 6);
 
     auto fibres = read_vtp(dir / "fibres.vtp");
