@@ -15,10 +15,13 @@ writes a markdown report with tables and log-log plots of error against wall tim
      (re-implemented here); the polar fibre net of the tests is written by this script.
 
 Extras: threads 1 vs 2, peak memory per grid cell and per fibre point, and skipping measured
-on and off (convection, snapshots, pressure probes).
+on and off (convection, snapshots, pressure probes); fibregen's and ibpost's optional stages,
+each on and off, on the mitral valve (examples/mitral).
 
     bench/cases.py                      full run: docs/benchmarks-cases.md, docs/figures/cases_*.png
     bench/cases.py --smoke --out DIR    tiny grids, few steps (< 60 s); checks, writes into DIR
+    bench/cases.py --only stages        only the fibregen/ibpost stages: replaces that section
+                                        of docs/benchmarks-cases.md, the rest stays as it is
 
 Every ibsolve run uses one thread (except the threads comparison), FFTW "measure" plans from
 a wisdom file in the work folder (warmed once per grid before any timed run), and -q.
@@ -578,6 +581,229 @@ def extras(R, sphere_one, tg_rows, sphere_rows):
 
 
 # ------------------------------------------------------------------------------------------
+# fibregen and ibpost stages, each on and off (issue 9: "fibregen and ibpost doing only the
+# stages their options need")
+
+STAGES_HEADING = "## fibregen and ibpost stages, each on and off"
+FIBREGEN_STAGE_RE = {
+    "read": r"read in ([0-9.]+) s",
+    "checks": r"mesh checks ([0-9.]+) s",
+    "build": r"network built in ([0-9.]+) s",
+    "hash": r"mesh hashed in ([0-9.]+) s",
+    "validate": r"validated in ([0-9.]+) s",
+    "write": r"wrote .* in ([0-9.]+) s",
+}
+
+
+def median_run(R, cmd, log, repeats, before=None):
+    """Runs cmd `repeats` times; returns (median wall, peak RSS over the runs, all walls).
+    before(): called ahead of each run, untimed (removes the previous run's output)."""
+    return interleaved(R, {0: (cmd, log, before)}, repeats)[0]
+
+
+def interleaved(R, jobs, repeats, first=None):
+    """jobs: key -> (cmd, log, before or None). Runs them in turn, `repeats` rounds (a load
+    spike of the shared machine then hits one run of several variants, not all runs of one);
+    returns key -> (median wall, peak RSS over the runs, all walls). first: key -> (wall, rss)
+    of a round run already (it counts as one of the `repeats`)."""
+    walls = {k: [first[k][0]] if first else [] for k in jobs}
+    rss = {k: first[k][1] if first else 0.0 for k in jobs}
+    repeats -= 1 if first else 0
+    for _ in range(repeats):
+        for k, (cmd, log, before) in jobs.items():
+            if before:
+                before()
+            w, r = R.run(cmd, log)
+            walls[k].append(w)
+            rss[k] = max(rss[k], r)
+    return {k: (float(np.median(walls[k])), rss[k], walls[k]) for k in jobs}
+
+
+def stages(R, smoke):
+    """fibregen on the mitral valve's static mesh (examples/mitral) with each optional stage on
+    and off, and ibpost on a short mitral run with several frames, with each output on and off.
+    The .geo meshing (gmsh) is done once, outside the timings. Median of `reps` runs each."""
+    import re
+    reps = 1 if smoke else 5
+    d = R.work / "stages"
+    d.mkdir(parents=True, exist_ok=True)
+    fg_exe, post_exe = R.tools / "fibregen", R.tools / "ibpost"
+    if not post_exe.is_file():
+        raise Failure(f"cases.py: {post_exe} not found (build it, or pass --tools DIR)")
+    config = ROOT / "examples/mitral/fibregen_valve.json"
+    h = 0.044 / 64  # the grid spacing of examples/mitral/scene_quick.json
+    out = {"reps": reps, "load_start": os.getloadavg(), "fibregen": [], "ibpost": []}
+    out["startup"] = float("nan") if smoke else median_run(R, [fg_exe, "--version"], d / "version.log", reps)[0]
+    # The example's mesh (0.5 mm), and a finer one where the stages outweigh the start-up.
+    for mesh_mm in ([2.0] if smoke else [0.5, 0.15]):
+        msh = d / f"mitral_{mesh_mm}.msh"
+        R.run(["gmsh", "-2", ROOT / "geometry/mitral_valve.geo", "-setnumber", "mesh_size", mesh_mm,
+               "-setnumber", "gap", 1.5, "-format", "msh41", "-o", msh], d / f"gmsh_{mesh_mm}.log")
+        net = d / f"valve_{mesh_mm}.json"
+        base = [fg_exe, msh, "--config", config, "--output", net]
+        # (stage, option that turns it on, the run with it on, the run with it off)
+        variants = [("summary printed (info log)", "(no --quiet)", [], ["--quiet"]),
+                    ("gap check", "--grid-spacing H", ["--quiet", "--grid-spacing", h], ["--quiet"]),
+                    ("ParaView file", "--vtk FILE.vtp", ["--quiet", "--vtk", d / "valve.vtp"], ["--quiet"]),
+                    ("IBAMR files", "--ibamr PREFIX", ["--quiet", "--ibamr", d / "valve_ibamr"], ["--quiet"]),
+                    ("network as JSON, not CBOR", "--output .json (off: .cbor)", ["--quiet"], "cbor")]
+        if smoke:  # one run with every optional stage on, one with none
+            variants = [("every optional stage", "all options", ["--grid-spacing", h, "--vtk", d / "valve.vtp",
+                                                                  "--ibamr", d / "valve_ibamr"], ["--quiet"])]
+        jobs, files, first = {}, {}, {}
+        for extra in [v[2] for v in variants] + [v[3] for v in variants]:
+            key = tuple(map(str, extra))
+            if key in jobs:
+                continue
+            cmd = base + list(extra) if extra != "cbor" else base[:-1] + [d / f"valve_{mesh_mm}.cbor", "--quiet"]
+            log = d / f"fibregen_{mesh_mm}_{len(jobs)}.log"
+            jobs[key] = (cmd, log, lambda: [f.unlink(missing_ok=True) for f in (d / "valve.vtp", d / "valve_ibamr.vertex")])
+            # What a run with these options writes (once, before the timings).
+            jobs[key][2]()
+            first[key] = R.run(cmd, log)
+            files[key] = {"vtp": (d / "valve.vtp").exists(), "ibamr": (d / "valve_ibamr.vertex").exists(),
+                          "log": log.read_text()}
+        timed = interleaved(R, jobs, reps, first)
+        rows = []
+        for stage, option, on, off in variants:
+            a, b = (tuple(map(str, x)) for x in (on, off))
+            rows.append(dict(stage=stage, option=option, on=timed[a][0], off=timed[b][0], rss_on=timed[a][1],
+                             rss_off=timed[b][1], walls_on=timed[a][2], walls_off=timed[b][2], files_on=files[a],
+                             files_off=files[b]))
+        # The stages that always run, as fibregen times them itself (the run with its info log).
+        log = files[tuple(map(str, variants[0][2]))]["log"]
+        inside = {k: float(m.group(1)) for k, rx in FIBREGEN_STAGE_RE.items() if (m := re.search(rx, log))}
+        quads = re.search(r"([0-9]+) quads", log)
+        out["fibregen"].append(dict(mesh=mesh_mm, quads=int(quads.group(1)) if quads else 0, rows=rows,
+                                    inside=inside))
+    # ibpost: the example's quick scene, shortened (300 steps, a frame every 50: 7 frames; one
+    # velocity snapshot at the end for the fluid picture), on the 0.5 mm network just built.
+    scene = json.loads((ROOT / "examples/mitral/scene_quick.json").read_text())
+    net = d / ("valve_2.0.json" if smoke else "valve_0.5.json")
+    steps, every = (20, 5) if smoke else (300, 50)
+    dt = scene["time"]["dt"]
+    scene["structures"][0]["network"] = str(net)
+    scene["time"].update(end=steps * dt, output_every=every * dt)
+    scene["snapshots"] = {"every": steps * dt, "fields": ["velocity"]}
+    if smoke:
+        scene["fluid"]["grid"] = [16] * 3
+    res, run, wall, rss = R.ibsolve(scene, "stages_mitral", repeats=0)
+    post = d / "post"
+    clear = lambda: shutil.rmtree(post, ignore_errors=True)  # noqa: E731
+    # The pictures (four Python processes) dwarf the rest: the --no-X runs are timed twice,
+    # with the pictures on (as asked) and with them off.
+    variants = [("all outputs", "--frames all", []),
+                ("no .vtp series", "--no-vtk", ["--no-vtk"]),
+                ("no elements.csv", "--no-csv", ["--no-csv"]),
+                ("no summary.json", "--no-summary", ["--no-summary"]),
+                ("no pictures", "--no-plots", ["--no-plots"]),
+                ("last frame only", "--frames last", ["--frames", "last"]),
+                ("elements.csv only", "--no-vtk --no-summary --no-plots", ["--no-vtk", "--no-summary", "--no-plots"])]
+    for plots in ([False] if smoke else [True, False]):
+        jobs, info, first = {}, {}, {}
+        for label, option, extra in variants:
+            if (plots and label == "elements.csv only") or (not plots and label == "no pictures"):
+                continue
+            args = ["--frames", "all"] + extra if "--frames" not in extra else list(extra)
+            if not plots and "--no-plots" not in args:
+                args.append("--no-plots")
+            log = d / f"ibpost_{'p' if plots else 'np'}_{len(jobs)}.log"
+            cmd = [post_exe, net, res, "-o", post] + args
+            jobs[label] = (cmd, log, clear)
+            clear()
+            first[label] = R.run(cmd, log)  # the first round; what it writes and computes
+            comp = re.search(r"([0-9]+) frame\(s\) chosen, ([0-9]+) computed", log.read_text())
+            files = sorted(str(p.relative_to(post)) for p in post.rglob("*") if p.is_file()) if post.exists() else []
+            info[label] = dict(label=label, option=option, plots=plots, files=files,
+                               chosen=int(comp.group(1)) if comp else -1, computed=int(comp.group(2)) if comp else -1)
+        for label, (m, r, walls) in interleaved(R, jobs, reps, first).items():
+            out["ibpost"].append(dict(info[label], wall=m, rss=r, walls=walls))
+    out["frames"] = len(list((res / "frames").glob("frame_*.bin")))
+    out["post_mesh"], out["steps"], out["every"] = net.stem.split("_")[1], steps, every
+    out["points"] = run["points"]
+    out["load_end"] = os.getloadavg()
+    return out
+
+
+def check_stages(st):
+    """What the smoke run can check: a stage turned off leaves no output behind."""
+    msgs = []
+    for fg in st["fibregen"]:
+        for r in (r for r in fg["rows"] if r["option"] == "all options"):
+            if not (r["files_on"]["vtp"] and r["files_on"]["ibamr"]) or r["files_off"]["vtp"] or r["files_off"]["ibamr"]:
+                msgs.append(f"fibregen stages: --vtk/--ibamr files do not follow the options ({r['stage']})")
+    by = {r["option"]: r for r in st["ibpost"]}
+    want = {"--frames all": ("surface.pvd", "elements.csv", "summary.json"), "--no-vtk": ("elements.csv", "summary.json"),
+            "--no-csv": ("surface.pvd", "summary.json"), "--no-summary": ("surface.pvd", "elements.csv")}
+    for opt, files in want.items():
+        got = [f for f in ("surface.pvd", "elements.csv", "summary.json") if f in by[opt]["files"]]
+        if tuple(got) != files:
+            msgs.append(f"ibpost {opt}: wrote {got}, expected {list(files)}")
+    csv = by["--no-vtk --no-summary --no-plots"]
+    print(f"check: ibpost elements.csv only: {csv['chosen']} frames chosen, {csv['computed']} computed")
+    if csv["computed"] != 1 or csv["chosen"] < 2:
+        msgs.append("ibpost: elements.csv alone should compute the last frame only")
+    return msgs
+
+
+def stages_lines(st):
+    """The report's section (also spliced alone into an existing report by --only stages)."""
+    L = []
+    w = L.append
+    w(STAGES_HEADING + "\n")
+    la, lb = st["load_start"], st["load_end"]
+    w(f"Measured {st.get('date', '?')} (commit {st.get('commit', '?')}), load average (1, 5, 15 min) "
+      f"{la[0]:.2f}, {la[1]:.2f}, {la[2]:.2f} at the start and {lb[0]:.2f}, {lb[1]:.2f}, {lb[2]:.2f} at the end "
+      "(other simulations share the 2 cores: compare the figures of one table with each other, not with other "
+      f"sections). Wall clock of the whole process, the **median of {st['reps']} runs** (the variants of a table "
+      "run in turn, round after round, so that a load spike hits one run of several), peak RSS (max over the runs) "
+      "from `/usr/bin/time`; gmsh's meshing of the .geo is done once beforehand and is not in the figures. "
+      f"`fibregen --version` alone takes **{st['startup']:.2f} s** (the start-up: mostly the dynamic loader "
+      "resolving the ~110 shared libraries that gmsh, OpenCASCADE, assimp and VTK bring). Made by "
+      f"`{st.get('command', 'bench/cases.py')}`.\n")
+    for fg in st["fibregen"]:
+        w(f"**fibregen**, `examples/mitral/fibregen_valve.json` on `geometry/mitral_valve.geo` meshed at "
+          f"mesh_size {fg['mesh']} mm ({fg['quads']} quads); \"off\" is the run without the option (`--quiet`, "
+          "JSON output, no other option):\n")
+        w("| stage | option | on [s] | off [s] | saved [s] | saved | runs on; off, min–max [s] | peak RSS on / off [MiB] |")
+        w("| --- | --- | --- | --- | --- | --- | --- | --- |")
+        for r in fg["rows"]:
+            saved = r["on"] - r["off"]
+            w(f"| {r['stage']} | `{r['option']}` | {r['on']:.3f} | {r['off']:.3f} | {saved:+.3f} | "
+              f"{saved / r['on'] * 100:+.0f} % | {min(r['walls_on']):.2f}–{max(r['walls_on']):.2f}; "
+              f"{min(r['walls_off']):.2f}–{max(r['walls_off']):.2f} | {r['rss_on']:.0f} / {r['rss_off']:.0f} |")
+        if fg["inside"]:
+            w("\nThe stages that always run, as fibregen times them itself (its info log): " +
+              ", ".join(f"{k} {v:.2f} s" for k, v in fg["inside"].items()) + ".\n")
+    w(f"**ibpost** on a short mitral run (`examples/mitral/scene_quick.json` cut to "
+      f"{st['steps']} steps, a frame every {st['every']}: {st['frames']} frames, {st['points']} points, one velocity "
+      f"snapshot at the end), network of the {st['post_mesh']} mm mesh; \"all outputs\" is `--frames all` with the "
+      ".vtp series, elements.csv, summary.json and the pictures; each other row turns one thing off (\"saved\" "
+      "against \"all outputs\" of the same table):\n")
+    for plots in (True, False):
+        rows = [r for r in st["ibpost"] if r["plots"] == plots]
+        if not rows:
+            continue
+        if not plots and any(r["plots"] for r in st["ibpost"]):
+            w("\nThe same without the pictures (`--no-plots` in every run), where the other stages show:\n")
+        base = rows[0]["wall"]
+        w("| outputs | options | wall [s] | saved [s] | saved | runs, min–max [s] | frames chosen / computed | "
+          "peak RSS [MiB] | files |")
+        w("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+        for r in rows:
+            opt = r["option"] + ("" if plots or "--no-plots" in r["option"] else " --no-plots")
+            w(f"| {r['label']} | `{opt}` | {r['wall']:.3f} | {base - r['wall']:+.3f} | "
+              f"{(base - r['wall']) / base * 100:+.0f} % | {min(r['walls']):.2f}–{max(r['walls']):.2f} | "
+              f"{r['chosen']} / {r['computed']} | {r['rss']:.0f} | {len(r['files'])} |")
+    w("\nA saving smaller than the min–max spread of the runs is noise of the shared machine, not a cost of the "
+      "stage. The pictures are one Python process (`ibplot.py batch`); its start-up with the matplotlib imports "
+      "is most of their time. \"frames chosen / computed\": from ibpost's log; without the .vtp series and "
+      "summary.json only the last chosen frame is read and computed.")
+    w("")
+    return L
+
+
+# ------------------------------------------------------------------------------------------
 # report
 
 
@@ -880,6 +1106,9 @@ def write_report(args, machine, results, md_path, fig_dir):
         w("Mode `static` against mode `static-ib` on the same membrane (section 3) is the \"no fluid in static mode\" "
           "skip.\n")
 
+    if results.get("stages"):
+        L.extend(stages_lines(results["stages"]))
+
     w("## How this file was made\n")
     w("```")
     w(machine["command"])
@@ -889,6 +1118,19 @@ def write_report(args, machine, results, md_path, fig_dir):
     w("")
     md_path.parent.mkdir(parents=True, exist_ok=True)
     md_path.write_text("\n".join(L))
+
+
+def splice_section(md_path, heading, lines):
+    """Replaces the section `heading` of an existing report (up to the next "## ") with lines,
+    or puts it before "## How this file was made"; a missing report gets the section alone."""
+    old = md_path.read_text().split("\n") if md_path.exists() else []
+    if heading in old:
+        a = old.index(heading)
+        b = next((i for i in range(a + 1, len(old)) if old[i].startswith("## ")), len(old))
+    else:
+        a = b = next((i for i, l in enumerate(old) if l.startswith("## How this file was made")), len(old))
+    md_path.parent.mkdir(parents=True, exist_ok=True)
+    md_path.write_text("\n".join(old[:a] + lines + old[b:]))
 
 
 def machine_info(args, tools):
@@ -946,6 +1188,8 @@ def main():
     ap.add_argument("--work", help="work folder for the runs (default: a temporary one, removed unless --keep)")
     ap.add_argument("--keep", action="store_true", help="keep the work folder")
     ap.add_argument("--no-extras", action="store_true", help="skip threads, memory and skipping (the three cases only)")
+    ap.add_argument("--only", choices=["stages"],
+                    help="run only this extras section and replace it in the existing report (the rest stays)")
     args = ap.parse_args()
     if args.smoke and not args.out:
         ap.error("--smoke needs --out DIR (the smoke report never goes into docs/)")
@@ -967,6 +1211,16 @@ def main():
         machine = machine_info(args, args.tools)
         machine["load average (1, 5, 15 min) at start"] = "%.2f, %.2f, %.2f" % os.getloadavg()
         results = {}
+        if args.only == "stages":
+            print("fibregen and ibpost stages", flush=True)
+            st = stages(R, args.smoke)
+            st.update(date=machine["date"], commit=machine["commit"], command=machine["command"])
+            splice_section(md_path, STAGES_HEADING, stages_lines(st))
+            print(f"wrote the stages section into {md_path} ({time.time() - t0:.0f} s)")
+            msgs = check_stages(st) if args.smoke else []
+            for m in msgs:
+                print("FAILED: " + m)
+            return 1 if msgs else 0
         print("Taylor-Green", flush=True)
         results["tg"] = case_taylor_green(R, args.smoke)
         print("Laplace sphere", flush=True)
@@ -977,12 +1231,16 @@ def main():
         if not args.no_extras and not args.smoke:
             print("threads, memory, skipping", flush=True)
             results["extras"] = extras(R, sphere_one, results["tg"][0], sph_rows)
+        if not args.no_extras:
+            print("fibregen and ibpost stages", flush=True)
+            results["stages"] = stages(R, args.smoke)
+            results["stages"].update(date=machine["date"], commit=machine["commit"], command=machine["command"])
         machine["load average (1, 5, 15 min) at end"] = "%.2f, %.2f, %.2f" % os.getloadavg()
         machine["ibsolve runs, total time"] = f"{R.count}, {time.time() - t0:.0f} s"
         write_report(args, machine, results, md_path, fig_dir)
         print(f"wrote {md_path} and {fig_dir}/cases_*.png ({time.time() - t0:.0f} s)")
         if args.smoke:
-            msgs = check_smoke(results)
+            msgs = check_smoke(results) + (check_stages(results["stages"]) if "stages" in results else [])
             for m in msgs:
                 print("FAILED: " + m)
             return 1 if msgs else 0

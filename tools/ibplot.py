@@ -6,13 +6,20 @@ the pyenv python3 on PATH lacks them). Uses matplotlib's Agg backend: no display
   ibplot.py valve  --quads Q.npy --values V.npy --label TEXT [--time T] --out valve.png
   ibplot.py probes --csv probes.csv [--dp dp_valve] [--flow flow] --out probes.png
   ibplot.py slice  --speed S.npy --trace T.npy --extent u0,u1,v0,v1 --axes x,z --out jet.png
+  ibplot.py batch  JOBS.txt      one of the above per line (a JSON list of its arguments)
+
+ibpost uses `batch`: one Python start-up with the matplotlib imports (about 1 s on a shared
+2-core VM) instead of one per picture. A failing picture of a batch does not stop the others;
+the exit status is 1 if any failed.
 
 Q.npy: (#elements, 4, 3) rebuilt quad nodes [m]; V.npy: (#elements,) one value per quad.
 S.npy: (nv, nu) speed [m/s] on a grid plane; T.npy: (#segments, 4) valve trace (u_a, v_a,
 u_b, v_b) [m] in the same plane. Lengths are drawn in mm.
 """
 import argparse
+import json
 import sys
+import traceback
 
 import matplotlib
 
@@ -101,7 +108,7 @@ def plot_slice(args):
     fig.savefig(args.out, dpi=130, bbox_inches="tight")
 
 
-def main():
+def parser():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="command", required=True)
     v = sub.add_parser("valve", help="deformed valve coloured by a per-element value")
@@ -122,8 +129,39 @@ def main():
     s.add_argument("--axes", default="x,z")
     s.add_argument("--title", default="")
     s.add_argument("--out", required=True)
+    b = sub.add_parser("batch", help="several pictures in one process: a JSON list of arguments per line")
+    b.add_argument("jobs")
+    return p
+
+
+PLOTS = {"valve": plot_valve, "probes": plot_probes, "slice": plot_slice}
+
+
+def run_batch(p, jobs_file):
+    failed = 0
+    for n, line in enumerate(open(jobs_file), 1):
+        if not line.strip():
+            continue
+        try:
+            args = p.parse_args(json.loads(line))
+            if args.command == "batch":
+                raise ValueError("a batch inside a batch")
+            PLOTS[args.command](args)
+        except (Exception, SystemExit) as e:  # argparse and sys.exit raise SystemExit
+            failed += 1
+            detail = traceback.format_exc() if isinstance(e, Exception) else str(e)
+            print(f"ibplot batch: {jobs_file} line {n} failed: {detail}", file=sys.stderr)
+        finally:
+            plt.close("all")
+    return 1 if failed else 0
+
+
+def main():
+    p = parser()
     args = p.parse_args()
-    {"valve": plot_valve, "probes": plot_probes, "slice": plot_slice}[args.command](args)
+    if args.command == "batch":
+        sys.exit(run_batch(p, args.jobs))
+    PLOTS[args.command](args)
 
 
 if __name__ == "__main__":

@@ -158,7 +158,8 @@ int main(int argc, char** argv) {
 
   try {
     const fg::PostReport r = fg::run_post(o);
-    spdlog::info("{} frame(s) processed; {} file(s) in {}", r.frames, r.written.size(), o.output.string());
+    spdlog::info("{} frame(s) chosen, {} computed; {} file(s) in {}", r.frames, r.computed, r.written.size(),
+                 o.output.string());
     return 0;
   } catch (const fg::InputError& e) {
     spdlog::error("{}", e.what());

@@ -158,6 +158,28 @@ TEST_F(IbpostCli, FramesByTimeAndOnlyWhatIsAskedFor) {
   EXPECT_FALSE(fs::exists(root / "late"));
 }
 
+// Stages run only for the outputs asked for (issue 9): elements.csv alone needs the last of
+// the chosen frames, the .vtp series or summary.json needs every one.
+TEST_F(IbpostCli, FramesAllComputesOnlyTheFramesItsOutputsNeed) {
+  const ToolRun csv = ibpost(net_file.string() + " " + results.string() +
+                                 " --frames all --no-vtk --no-summary --no-plots -o " + (root / "csv").string(),
+                             root / "log");
+  ASSERT_EQ(csv.code, 0) << csv.output;
+  EXPECT_NE(csv.output.find("3 frame(s) chosen, 1 computed"), std::string::npos) << csv.output;
+  std::ifstream in(root / "csv" / "elements.csv");
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);  // element 0: stretch 1.2, the last frame's
+  EXPECT_NE(line.find(",1.2"), std::string::npos) << line;
+  for (const char* only : {"--no-vtk", "--no-summary"}) {
+    const ToolRun r = ibpost(net_file.string() + " " + results.string() + " --frames all --no-csv --no-plots " +
+                                 only + " -o " + (root / "all").string(),
+                             root / "log");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("3 frame(s) chosen, 3 computed"), std::string::npos) << only << ": " << r.output;
+  }
+}
+
 TEST_F(IbpostCli, PositionsAndExportNetwork) {
   Network moved = net;
   moved.points = testing::mapped(net.points, 1.25 * Eigen::Matrix3d::Identity());
@@ -222,8 +244,15 @@ TEST_F(IbpostCli, Pictures) {
   if (!has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 lacks numpy/matplotlib";
   fs::create_directories(results / "fluid");
   write_snapshot(results / "fluid" / "fluid_000000002.vti");
-  const ToolRun r = ibpost(net_file.string() + " " + results.string() + " --no-vtk", root / "log");
+  // A Python that counts its starts: the matplotlib check and one batch for all four
+  // pictures, not one process per picture (each start imports matplotlib, ~1 s).
+  const fs::path python = root / "python.sh", starts = root / "python_starts";
+  std::ofstream(python) << "#!/bin/sh\necho start >> '" << starts.string() << "'\nexec /usr/bin/python3 \"$@\"\n";
+  fs::permissions(python, fs::perms::owner_all);
+  const ToolRun r = ibpost(net_file.string() + " " + results.string() + " --no-vtk --python " + python.string(),
+                           root / "log");
   ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(count_lines(starts), 2u);
   for (const char* png : {"probes.png", "valve_principal_green_strain.png", "valve_fibre_strain.png", "fluid_slice.png"}) {
     const fs::path p = results / "post" / "plots" / png;
     EXPECT_TRUE(fs::is_regular_file(p)) << png << "\n" << r.output;
