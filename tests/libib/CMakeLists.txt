@@ -47,6 +47,9 @@ foreach(_case laplace_sphere ellipsoid_relaxation static_ib stability)
   ib_add_test(NAME test_${_case}_slow SOURCES run/test_${_case}.cpp LIBS ib::run ib_test_membrane_case LABELS slow)
   target_compile_definitions(test_${_case}_slow PRIVATE IB_SLOW_CASES)
 endforeach()
+# Long runs (issue 8, docs/stability.md "Long runs and perturbed starts"): ten cycles of an
+# oscillating membrane and perturbed starts, slow only.
+ib_add_test(NAME test_long_runs SOURCES run/test_long_runs.cpp LIBS ib::run ib_test_membrane_case LABELS slow)
 # end scene, output, driver
 
 # ---- core numerics (ib::core): grid, kernels, coupling, fluid, integrators ----

@@ -67,15 +67,19 @@ double enclosed_volume(const fg::Network& net, const Eigen::Matrix3Xd& X) {
   return std::abs(V) / 3.0;
 }
 
+// The centroid is evaluated once: left inside the expression, Eigen recomputes it for every
+// point (O(N^2), 25 ms a frame at 4600 points).
 double aspect_ratio(const Eigen::Matrix3Xd& X) {
-  const Eigen::Matrix3Xd Y = X.colwise() - X.rowwise().mean();
+  const Eigen::Vector3d o = X.rowwise().mean();
+  const Eigen::Matrix3Xd Y = X.colwise() - o;
   const Eigen::Matrix3d M = Y * Y.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
   return std::sqrt(eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff());
 }
 
 double mean_radius(const Eigen::Matrix3Xd& X) {
-  return (X.colwise() - X.rowwise().mean()).colwise().norm().mean();
+  const Eigen::Vector3d o = X.rowwise().mean();
+  return (X.colwise() - o).colwise().norm().mean();
 }
 
 double membrane_pressure_jump(const fg::Network& net, const Eigen::Matrix3Xd& X) {
