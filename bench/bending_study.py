@@ -171,7 +171,8 @@ def main():
         else:
             wall = run([tools / "ibsolve", sc, "--output", outdir, "--threads", 1, "-q"], outdir.with_suffix(".log"))
             wall_file.write_text(f"{wall}\n")
-        run([tools / "ibpost", net, outdir, "--output", outdir / "post", "--no-plots", "--no-vtk"],
+        frames = ["--frames", "all"] if kind == "opening" else []  # the fold angle's history
+        run([tools / "ibpost", net, outdir, "--output", outdir / "post", "--no-plots", "--no-vtk", *frames],
             outdir.with_suffix(".post.log"))
         return kind, f, outdir, wall
 
@@ -186,6 +187,11 @@ def main():
                 r["static_run"] = {k: rj.get("static", {}).get(k) for k in ("converged", "iterations", "load_factor")}
             if kind == "opening":
                 r.update(opening_events(outdir / "probes.csv", a.open_fraction))
+                frames = json.loads((outdir / "post" / "summary.json").read_text())["frames"]
+                for x in r["samples"]:
+                    nearest = min(frames, key=lambda fr: abs(fr["time"] - x["t"]))
+                    x["fold_p95"] = nearest["fold_angle_deg"]["p95"]
+                    x["fold_above_30"] = nearest["fold_angle_deg"]["fraction_above_30"]
             print(f"{kind} bending {f:g}: {wall:.0f} s", flush=True)
 
     (a.work / "results.json").write_text(json.dumps(rows, indent=2, default=str))
@@ -239,14 +245,16 @@ def write_report(a, rows):
                          f"{r.get('open_time', nan):.3f} | {r.get('open_time_90', nan):.3f} | "
                          f"{1e6 * r.get('area_closed', nan):.0f} -> {1e6 * r.get('area_max', nan):.0f} | "
                          f"{r.get('opening_wall', nan):.0f} |")
-        lines += ["", "Pressure drop [mmHg] and orifice-area rise [mm²] over the run:", "",
+        lines += ["", "Over the run: pressure drop [mmHg]; orifice-area rise [mm²]; fold angle p95 [°]; elements "
+                  "with a fold above 30°:", "",
                   "| bending | " + " | ".join(f"{x['t']:.2f} s" for x in next(
                       (r["samples"] for r in rows.values() if "samples" in r), [])) + " |"]
         lines.append("|---" * (1 + len(next((r["samples"] for r in rows.values() if "samples" in r), []))) + "|")
         for f, r in rows.items():
             if "samples" in r:
-                lines.append(f"| {f:g} | " + " | ".join(f"{x['dp_mmHg']:.1f}; {1e6 * x['area_rise']:.0f}"
-                                                       for x in r["samples"]) + " |")
+                lines.append(f"| {f:g} | " + " | ".join(
+                    f"{x['dp_mmHg']:.1f}; {1e6 * x['area_rise']:.0f}; {x['fold_p95']:.0f}°; {100 * x['fold_above_30']:.0f} %"
+                    for x in r["samples"]) + " |")
     a.report.write_text("\n".join(lines) + "\n")
     print(f"wrote {a.report}")
 
