@@ -19,6 +19,14 @@ static_case() {  # 16 kPa closing pressure, structure only (Section 2.5.1)
   solve_and_post scene_static.json static "$out/valve_static.json"
 }
 
+static_bending_case() {  # as static_case, on the network with bending beams (where the example has one)
+  [[ -s "$here/fibregen_valve_bending.json" ]] || { say "no fibregen_valve_bending.json: no static-bending case"; return 0; }
+  [[ -s "$out/valve_static.msh" ]] || mesh "$valve_geo" "$out/valve_static.msh" mesh_size 0.5 gap 1.5
+  network "$out/valve_static.msh" fibregen_valve_bending.json "$out/valve_static_bending.json" \
+    --grid-spacing "$static_spacing" || return 0
+  solve_and_post scene_static_bending.json static_bending "$out/valve_static_bending.json"
+}
+
 quick_case() {  # the static valve network, briefly in fluid: exercises every stage
   static_network || return 0
   solve_and_post scene_quick.json quick "$out/valve_static.json"
@@ -49,9 +57,10 @@ run_valve_cases() {  # run_valve_cases [CASE ...] (default: quick)
     case $c in
       quick) quick_case ;;
       static) static_case ;;
+      static-bending) static_bending_case ;;
       flow1|flow2|flow3|flow4) dynamic_case "$c" ;;
       dynamic) for f in flow1 flow2 flow3 flow4; do dynamic_case "$f"; done ;;
-      *) echo "usage: $0 [quick|static|flow1|flow2|flow3|flow4|dynamic ...]" >&2; exit 2 ;;
+      *) echo "usage: $0 [quick|static|static-bending|flow1|flow2|flow3|flow4|dynamic ...]" >&2; exit 2 ;;
     esac
   done
   say "results in ${out}"
