@@ -36,7 +36,7 @@ ib_add_test(NAME test_results_folder SOURCES output/test_results_folder.cpp LIBS
 ib_add_test(NAME test_vti_writer SOURCES output/test_vti_writer.cpp LIBS ib::run VTK::IOXML)
 add_library(ib_test_membrane_case STATIC run/membrane_case.cpp)
 target_include_directories(ib_test_membrane_case PUBLIC run)
-target_link_libraries(ib_test_membrane_case PUBLIC ib::forces ib_test_quad_net nlohmann_json::nlohmann_json PRIVATE ib_warnings)
+target_link_libraries(ib_test_membrane_case PUBLIC ib::run ib::forces ib_test_quad_net nlohmann_json::nlohmann_json PRIVATE ib_warnings)
 target_compile_definitions(ib_test_membrane_case PRIVATE IB_BINARY_DIR="${PROJECT_BINARY_DIR}")
 # The whole-pipeline cases: each source builds a default test and, with IB_SLOW_CASES, its
 # grid-convergence study (LABELS slow; results in docs/validation.md).

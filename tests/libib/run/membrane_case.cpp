@@ -5,6 +5,7 @@
 #include "forces/pressure_load.hpp"
 #include "network/network_io.hpp"
 #include "quad_net.hpp"
+#include "scene/scene.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -55,6 +56,14 @@ fs::path write_scene(const fs::path& dir, const json& scene) {
   const auto file = dir / "scene.json";
   std::ofstream(file) << scene.dump(2) << '\n';
   return file;
+}
+
+RunSummary run_scene(const fs::path& dir, const json& scene) {
+  RunOptions opt;
+  opt.output_dir = results_dir(dir);
+  opt.quiet = true;
+  opt.fft_planning = FftPlanning::estimate;
+  return run_simulation(read_scene(write_scene(dir, scene)), opt);
 }
 
 double enclosed_volume(const fg::Network& net, const Eigen::Matrix3Xd& X) {

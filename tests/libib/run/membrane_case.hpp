@@ -4,6 +4,7 @@
 // with a scene next to them, and the measurements the tests make on the frames.
 
 #include "network/network.hpp"
+#include "run/run_simulation.hpp"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -36,6 +37,11 @@ std::filesystem::path fresh_test_dir(const std::string& name);
 nlohmann::json membrane_scene(const std::filesystem::path& dir, const fg::Network& net,
                               double box, int grid, double dt, double end, double output_every);
 std::filesystem::path write_scene(const std::filesystem::path& dir, const nlohmann::json& scene);
+
+// Writes `scene` as DIR/scene.json and runs it through run_simulation, quietly, with FFTW
+// "estimate" plans, into DIR/results (results_dir(dir)).
+RunSummary run_scene(const std::filesystem::path& dir, const nlohmann::json& scene);
+inline std::filesystem::path results_dir(const std::filesystem::path& dir) { return dir / "results"; }
 
 // Enclosed volume from the fibre points: V = 1/3 sum_E (c_E - o) . A_E n_E with c_E the
 // element centre point, A_E n_E the vector area of the quad rebuilt by Eqs. 7-8 and o the

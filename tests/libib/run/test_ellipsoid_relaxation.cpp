@@ -37,16 +37,12 @@ RelaxResult run_case(int grid, int steps, bool print) {
   // A light viscous fluid (Ohnesorge number mu / sqrt(rho T R) ~ 1): the shape relaxes in
   // some ten milliseconds instead of oscillating for seconds as in water.
   j["fluid"]["density"] = 1.0;
-  ib::test::write_scene(dir, j);
-  ib::RunOptions opt;
-  opt.output_dir = dir / "results";
-  opt.quiet = true;
-  opt.fft_planning = ib::FftPlanning::estimate;
-  const auto summary = ib::run_simulation(ib::read_scene(dir / "scene.json"), opt);
+  const auto summary = ib::test::run_scene(dir, j);
+  const auto results = ib::test::results_dir(dir);
   EXPECT_TRUE(summary.ok) << summary.failure;
 
   RelaxResult r;
-  const auto frames = fg::list_frames(opt.output_dir);
+  const auto frames = fg::list_frames(results);
   double V0 = 0.0, previous = 1e300;
   if (print) std::printf("    grid %d:      t [s]   aspect   V/V0 - 1     mean radius / R_eq(V)\n", grid);
   for (const auto& info : frames) {

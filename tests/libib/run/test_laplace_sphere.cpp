@@ -47,22 +47,16 @@ LaplaceResult run_case(int grid, int steps) {
   const auto net = ib::test::membrane_network(spec);
   const auto dir = ib::test::fresh_test_dir("laplace_" + std::to_string(grid));
   const double dt = 1e-4;
-  ib::test::membrane_scene(dir, net, 0.04, grid, dt, steps * dt, 5 * dt);
-
-  const auto scene = ib::read_scene(dir / "scene.json");
-  ib::RunOptions opt;
-  opt.output_dir = dir / "results";
-  opt.quiet = true;
-  opt.fft_planning = ib::FftPlanning::estimate;
-  const auto summary = ib::run_simulation(scene, opt);
+  const auto summary = ib::test::run_scene(dir, ib::test::membrane_scene(dir, net, 0.04, grid, dt, steps * dt, 5 * dt));
+  const auto results = ib::test::results_dir(dir);
   EXPECT_TRUE(summary.ok) << summary.failure;
 
   LaplaceResult r;
   r.seconds = summary.wall_seconds;
-  const auto row = last_row(opt.output_dir / "probes.csv");
+  const auto row = last_row(results / "probes.csv");
   EXPECT_EQ(row.size(), 3u);
   r.dp_ib = row[1] - row[2];
-  const auto frames = fg::list_frames(opt.output_dir);
+  const auto frames = fg::list_frames(results);
   const auto first = fg::read_frame(frames.front().path), last = fg::read_frame(frames.back().path);
   r.dp_membrane = ib::test::membrane_pressure_jump(net, last.points);
   r.R = ib::test::mean_radius(last.points);

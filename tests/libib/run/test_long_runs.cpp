@@ -97,19 +97,15 @@ RunResult run_case(const fg::Network& net, const std::string& name, int grid, do
   auto j = ib::test::membrane_scene(dir, net, box, grid, dt, end, every);
   j["fluid"]["viscosity"] = mu;
   j["fluid"]["convection"] = true;
-  ib::test::write_scene(dir, j);
-  ib::RunOptions opt;
-  opt.output_dir = dir / "results";
-  opt.quiet = true;
-  opt.fft_planning = ib::FftPlanning::estimate;
-  const auto summary = ib::run_simulation(ib::read_scene(dir / "scene.json"), opt);
+  const auto summary = ib::test::run_scene(dir, j);
+  const auto results = ib::test::results_dir(dir);
   RunResult r;
   r.ok = summary.ok;
   r.failure = summary.failure;
   r.wall = summary.wall_seconds;
   // log.txt has one row per output (step, time, max|u|, CFL, E_kinetic, E_elastic), in
   // the order of the frames.
-  std::ifstream log(opt.output_dir / "log.txt");
+  std::ifstream log(results / "log.txt");
   std::string line;
   std::vector<std::pair<long long, double>> energy;
   while (std::getline(log, line)) {
@@ -120,7 +116,7 @@ RunResult run_case(const fg::Network& net, const std::string& name, int grid, do
     s >> step >> t >> speed >> cfl >> ek >> ee;
     energy.emplace_back(step, ek + ee);
   }
-  const auto frames = fg::list_frames(opt.output_dir);
+  const auto frames = fg::list_frames(results);
   EXPECT_EQ(frames.size(), energy.size()) << name;
   for (std::size_t i = 0; i < std::min(frames.size(), energy.size()); ++i) {
     EXPECT_EQ(frames[i].step, energy[i].first) << name;
