@@ -36,17 +36,11 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from study_tools import run
+
 ROOT = Path(__file__).resolve().parent.parent
 MITRAL = ROOT / "examples" / "mitral"
 
-
-def run(cmd, log):
-    t0 = time.monotonic()
-    with open(log, "w") as f:
-        r = subprocess.run([str(c) for c in cmd], stdout=f, stderr=subprocess.STDOUT)
-    if r.returncode != 0:
-        sys.exit(f"bending_study: {' '.join(map(str, cmd))} failed (exit {r.returncode}); see {log}")
-    return time.monotonic() - t0
 
 
 def mesh(geo, msh, **numbers):
