@@ -120,7 +120,7 @@ void BM_ContactForces(benchmark::State& state) {
 BENCHMARK(BM_ContactForces)->Arg(40)->Unit(benchmark::kMicrosecond);
 
 // The whole static solve from flat: clamped square n x n at 16 kPa; arg 1 picks the solver
-// (0 SparseLU, 1 BiCGSTAB + LDLT of the symmetric part).
+// (0 the LU (UMFPACK), 1 BiCGSTAB + LDLT of the symmetric part).
 void BM_StaticSquare(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   ib::StaticOptions o;

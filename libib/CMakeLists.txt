@@ -42,7 +42,7 @@ add_library(ib_statics
 )
 add_library(ib::statics ALIAS ib_statics)
 target_include_directories(ib_statics PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(ib_statics PUBLIC ib::forces Eigen3::Eigen PRIVATE fmt::fmt ib_warnings)
+target_link_libraries(ib_statics PUBLIC ib::forces Eigen3::Eigen PRIVATE UMFPACK::UMFPACK fmt::fmt ib_warnings)
 
 # ---- ib::flow: flow driving in a tube (waveform, forcing zone, wall) and its probes (issue 7) ----
 add_library(ib_flow

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libgmsh-dev gmsh libassimp-dev libcgal-dev libeigen3-dev
-  libfftw3-dev libfftw3-mpi-dev nlohmann-json3-dev
+  libfftw3-dev libfftw3-mpi-dev libsuitesparse-dev nlohmann-json3-dev
   libcli11-dev libspdlog-dev libfmt-dev libvtk9-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   occt-misc python3-numpy python3-matplotlib

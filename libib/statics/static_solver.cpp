@@ -287,6 +287,9 @@ NewtonOutcome pretension_continuation(const ForceSum& forces, double t, Eigen::M
 NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3Xd& X, double tol,
                                int max_iterations, LinearSolve& solver) {
   constexpr double dtau_first = 1.0, reject_growth = 3.0, max_growth = 10.0, short_growth = 2.0;
+  // eta_max: 0.1 took 1-3 BiCGSTAB iterations a step on the mitral valve (1e-2: ~5, exact
+  // solves: ~10-20), for 239 steps (1e-2: 236, exact: 213; docs/benchmarks.md, "Static solver").
+  constexpr double eta_max = 0.1;
   NewtonOutcome out;
   Eigen::Matrix3Xd G = total_force(forces, X, t);
   out.residual = G.norm();
@@ -296,6 +299,7 @@ NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3X
   const double delta = 0.5 * couplings(K, X).mean_length;  // the largest move of a point per step
   double dtau = dtau_first;
   int steps = 0;  // solves, accepted or not
+  const double r_first = std::max(out.residual, std::numeric_limits<double>::min());
   while (true) {
     if (!std::isfinite(out.residual)) return out;
     if (out.residual <= tol || out.residual <= roundoff_floor(K, X)) {
@@ -311,7 +315,11 @@ NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3X
     Eigen::SparseMatrix<double> I(K.rows(), K.cols());
     I.setIdentity();
     A = K + (d / dtau) * I;
-    if (!(solver.factorize(A) && solver.solve(as_vector(G), dx))) {
+    // An inexact step: the iterative solve stops at ||A dx - F|| <= eta ||F||, with the
+    // forcing term eta = eta_max min(1, ||F|| / ||F_0||) (Kelley & Keyes 1998 allow inexact
+    // PTC steps; eta proportional to ||F|| keeps the last, Newton, steps quadratic).
+    const double eta = eta_max * std::min(1.0, out.residual / r_first);
+    if (!(solver.factorize(std::move(A)) && solver.solve(as_vector(G), dx, eta))) {
       dtau *= 0.1;
       continue;
     }

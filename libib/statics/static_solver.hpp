@@ -27,7 +27,11 @@
 // that moves a point more than half the mean coupling length is redone with a shorter dtau
 // (a displacement "CFL" limit that keeps the follower pressure and the contact pairs from
 // jumping), one that triples ||F|| with dtau / 4. As ||F|| falls, dtau -> infinity and the
-// iteration becomes Newton's (quadratic convergence at the end). For structures whose start
+// iteration becomes Newton's (quadratic convergence at the end). The steps are inexact: the
+// iterative linear solve stops at a relative residual eta = 0.1 min(1, ||F|| / ||F_0||)
+// (on the mitral valve 1-3 BiCGSTAB iterations a step instead of ~10-20, for 12 % more
+// steps); eta falls with ||F||, so that the last, Newton, steps are as exact as ||F|| needs
+// (there they are mostly exact LU solves anyway: linear_solve.hpp). For structures whose start
 // is far from equilibrium through mechanisms (the valves), where load-stepped Newton stalls.
 //
 // Convergence: ||F||_2 <= tolerance * max(f_ref, f_s) + force_tolerance, with
