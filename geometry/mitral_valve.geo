@@ -31,6 +31,17 @@
 //                       leaflets' edges on a post [mm]                          default 1.5
 //   coaptation_ratio    coaptation line depth / b (anterior share)             default 0.62
 //   belly               bulge of the leaflets towards the atrium [mm]          default 2
+//   scallop_depth       depth d of the leaflets' pleats at the free edge [mm]  default 0
+//   scallops            number N of pleats along each leaflet                  default 6
+//                       (S gets - d v (2 - v) sin^2(N pi u) e_z: pleats that start at the
+//                       annulus and deepen to d at the free edges, the same on both
+//                       leaflets, so the closed leaflets still meet all along. Why: with
+//                       d = 0 every circumferential line of the posterior leaflet is
+//                       shorter than the posterior annulus (the free edge by 21 %: 40 mm
+//                       against 51 mm), so that leaflet cannot open without stretching;
+//                       with d = 2.5, N = 6 each is 1.00-1.03 x the annulus. The posterior
+//                       scallops of a native valve supply the same length.
+//                       docs/validation.md, "Why the flow-4 mitral valve does not open".)
 //   n_chords_anterior   chords through the anterior leaflet                    default 2
 //   n_chords_posterior  chords through the posterior leaflet                   default 2
 //   papillary_1_x, _y, _z  papillary point 1 [mm]                   default -8, 0, 25
@@ -57,6 +68,8 @@ DefineConstant[
   gap                = {1.5, Min 0, Name "Parameters/gap"},
   coaptation_ratio   = {0.62, Min 0.1, Max 0.9, Name "Parameters/coaptation_ratio"},
   belly              = {2.0, Name "Parameters/belly"},
+  scallop_depth      = {0.0, Min 0, Name "Parameters/scallop_depth"},
+  scallops           = {6, Min 1, Step 1, Name "Parameters/scallops"},
   n_chords_anterior  = {2, Min 0, Step 1, Name "Parameters/n_chords_anterior"},
   n_chords_posterior = {2, Min 0, Step 1, Name "Parameters/n_chords_posterior"},
   papillary_1_x = {-8.0, Name "Parameters/papillary_1_x"},
@@ -112,7 +125,7 @@ Macro SurfPoint
   fy_ = ys + cb * Sin(Pi * u) + sgn_ * 0.5 * gap * (tx_ / tn_);
   sx = (1 - v) * ax_ + v * fx_;
   sy = (1 - v) * ay_ + v * fy_;
-  sz = v * Hp - belly * Sin(Pi * u) * Sin(Pi * v);
+  sz = v * Hp - belly * Sin(Pi * u) * Sin(Pi * v) - scallop_depth * v * (2 - v) * Sin(scallops * Pi * u) ^ 2;
 Return
 
 chord = 0;
@@ -120,9 +133,21 @@ annulus[] = {};
 posts[] = {};
 For L In {0:1}
   n = nch[L];
-  // grid of section corners: annulus points ca[i], free-edge points cf[i], i = 0..n+1
-  For i In {0:n + 1}
-    u = i / (n + 1);
+  // patches: the n + 1 sections between posts and chords, each cut at the pleats' crests and
+  // troughs when there are pleats (so that the transfinite patches, which interpolate their
+  // boundary curves, follow S inside: a Coons patch between crest lines would lose the
+  // pleats' depth away from the free edge); m patches, corners at u = i / m
+  m = n + 1;
+  If (scallop_depth > 0)
+    m = 2 * scallops;
+    If (m % (n + 1) != 0)
+      Error("mitral_valve.geo: 2 x scallops (%g) must be a multiple of the %s leaflet's chords + 1 (%g)",
+            2 * scallops, names[L], n + 1);
+    EndIf
+  EndIf
+  // grid of patch corners: annulus points ca[i], free-edge points cf[i], i = 0..m
+  For i In {0:m}
+    u = i / m;
     v = 0;
     Call SurfPoint;
     ca[i] = newp;
@@ -132,10 +157,11 @@ For L In {0:1}
     cf[i] = newp;
     Point(cf[i]) = {sx, sy, sz};
   EndFor
-  // "vertical" curves (posts at i = 0 and n+1, chords in between), with their lengths
+  // "vertical" curves (posts at i = 0 and m, chords and pleat lines in between), with their
+  // lengths
   nv = 1;
-  For i In {0:n + 1}
-    u = i / (n + 1);
+  For i In {0:m}
+    u = i / m;
     pts[] = {ca[i]};
     len = 0;
     px = 0;
@@ -157,7 +183,7 @@ For L In {0:1}
     EndFor
     pts[] += cf[i];
     vert[i] = newl;
-    If (i == 0 || i == n + 1)
+    If (i == 0 || i == m)
       Line(vert[i]) = {ca[i], cf[i]};   // the posts are straight (S is linear in v there)
     Else
       Spline(vert[i]) = {pts[]};
@@ -167,18 +193,18 @@ For L In {0:1}
     EndIf
   EndFor
   // "horizontal" curves: annulus and free-edge segments between neighbouring corners
-  For i In {0:n}
+  For i In {0:m - 1}
     For side In {0:1}
       v = side;
       pts[] = {};
       len = 0;
-      u = i / (n + 1);
+      u = i / m;
       Call SurfPoint;
       px = sx;
       py = sy;
       pz = sz;
       For j In {1:nSample}
-        u = (i + j / nSample) / (n + 1);
+        u = (i + j / nSample) / m;
         Call SurfPoint;
         len += Sqrt((sx - px) ^ 2 + (sy - py) ^ 2 + (sz - pz) ^ 2);
         px = sx; py = sy; pz = sz;
@@ -202,12 +228,12 @@ For L In {0:1}
     nh = Ceil((lenA > lenF ? lenA : lenF) / mesh_size - 1e-9);
     Transfinite Curve{hA[i], hF[i]} = nh + 1;
   EndFor
-  For i In {0:n + 1}
+  For i In {0:m}
     Transfinite Curve{vert[i]} = nv + 1;
   EndFor
   // sections
   sec[] = {};
-  For i In {0:n}
+  For i In {0:m - 1}
     cl = newll; Curve Loop(cl) = {hA[i], vert[i + 1], -hF[i], -vert[i]};
     s = news; Surface(s) = {cl};
     Transfinite Surface{s} = {ca[i], ca[i + 1], cf[i + 1], cf[i]};
@@ -220,24 +246,26 @@ For L In {0:1}
     ReverseMesh Surface{sec[]};
   EndIf
   Physical Surface(Str(names[L])) = {sec[]};
-  Physical Curve(StrCat("free_edge_", names[L])) = {hF[{0:n}]};
-  For i In {0:n}
+  Physical Curve(StrCat("free_edge_", names[L])) = {hF[{0:m - 1}]};
+  For i In {0:m - 1}
     annulus[] += hA[i];
   EndFor
-  posts[] += {vert[0], vert[n + 1]};
-  // chords: leaflet part vert[i] plus the free part to the papillary point
+  posts[] += {vert[0], vert[m]};
+  // chords: leaflet part vert[ic] (ic the corner at u = i / (n + 1)) plus the free part to
+  // the papillary point
   For i In {1:n}
     chord++;
     u = i / (n + 1);
+    ic = i * m / (n + 1);
     target = (u <= 0.5) ? pp1 : pp2;
     tx = (u <= 0.5) ? pap[0] : pap[3];
     ty = (u <= 0.5) ? pap[1] : pap[4];
     tz = (u <= 0.5) ? pap[2] : pap[5];
     v = 1;
     Call SurfPoint;
-    free = newl; Line(free) = {cf[i], target};
+    free = newl; Line(free) = {cf[ic], target};
     Transfinite Curve{free} = Ceil(Sqrt((tx - sx) ^ 2 + (ty - sy) ^ 2 + (tz - sz) ^ 2) / mesh_size - 1e-9) + 1;
-    Physical Curve(Sprintf("chord_%g", chord)) = {vert[i], free};
+    Physical Curve(Sprintf("chord_%g", chord)) = {vert[ic], free};
   EndFor
 EndFor
 Physical Curve("annulus") = {annulus[]};

@@ -12,7 +12,8 @@ endif()
 
 set(_geometry_cases
   membrane_square membrane_circle sphere ellipsoid tube mitral_housing aortic_housing
-  aortic_valve aortic_valve_dynamic aortic_valve_flipped mitral_valve mitral_valve_dynamic mitral_valve_3_1)
+  aortic_valve aortic_valve_dynamic aortic_valve_flipped mitral_valve mitral_valve_dynamic mitral_valve_3_1
+  mitral_valve_scalloped)
 set(_fibregen_arg)
 if(TARGET fibregen)
   set(_fibregen_arg --fibregen "$<TARGET_FILE:fibregen>")

@@ -117,6 +117,15 @@ CASES = {
                                             "chord_3": "papillary_2", "chord_4": "papillary_1"}),
 }
 
+# pleated leaflets (scallop_depth > 0), otherwise the dynamic mitral case: the posterior free
+# edge at least as long as the posterior annulus, so that leaflet can open without stretching
+# (docs/validation.md, "Why the flow-4 mitral valve does not open"). The free edges are 2.5 mm
+# apart; across the pleats the leaflets' fibre points come 1.3 um closer (2.4987 mm).
+CASES["mitral_valve_scalloped"] = {**CASES["mitral_valve_dynamic"],
+                                   "set": {"mesh_size": 1.2, "gap": 2.5, "scallop_depth": 2.5},
+                                   "gap": 2.49,
+                                   "free_edge_covers": {"free_edge_posterior": "posterior"}}
+
 
 class Checker:
     def __init__(self, name: str):
@@ -192,6 +201,15 @@ def check_mesh(c: Checker, case: dict, mesh: msh41.Mesh) -> None:
         end_nodes = ends[0][ends[1] == 1]
         d = np.linalg.norm(mesh.coords(end_nodes) - p, axis=1)
         c.check(len(end_nodes) == 2 and d.min() < 1e-9, f"'{chord}' is one path ending at '{target}'")
+    for edge, surface in case.get("free_edge_covers", {}).items():
+        def length(conn):
+            x = mesh.coords(conn)
+            return float(np.linalg.norm(x[:, 1] - x[:, 0], axis=1).sum())
+        on_surface = set(mesh.group_conn(2, surface).ravel().tolist())
+        annulus = mesh.group_conn(1, "annulus")
+        own = annulus[[int(a) in on_surface and int(b) in on_surface for a, b in annulus]]
+        l_edge, l_annulus = length(mesh.group_conn(1, edge)), length(own)
+        c.check(l_edge >= l_annulus, f"'{edge}' {l_edge:.2f} mm >= the '{surface}' annulus {l_annulus:.2f} mm")
     if case.get("chords"):
         check_chords(c, case, mesh)
     if case.get("gap_pairs"):
