@@ -30,6 +30,7 @@ mesh() {  # mesh GEO OUT.msh [NAME VALUE ...]: gmsh CLI on geometry/GEO, fails o
   while (($#)); do args+=(-setnumber "$1" "$2"); shift 2; done
   log=$("$GMSH" -2 "$root/geometry/$geo" "${args[@]}" -format msh41 -o "$msh" 2>&1) || true
   if grep -q '^Error' <<<"$log" || [[ ! -s "$msh" ]]; then
+    rm -f "$msh"  # gmsh writes a mesh even after an error: leave no half-made output
     echo "$log" | grep '^Error' >&2; echo "run.sh: gmsh failed on $geo" >&2; exit 1
   fi
   say "meshed $geo -> ${msh#"$here"/}"

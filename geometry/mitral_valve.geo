@@ -141,8 +141,9 @@ For L In {0:1}
   If (scallop_depth > 0)
     m = 2 * scallops;
     If (m % (n + 1) != 0)
-      Error("mitral_valve.geo: 2 x scallops (%g) must be a multiple of the %s leaflet's chords + 1 (%g)",
-            2 * scallops, names[L], n + 1);
+      Error(StrCat("mitral_valve.geo: 2 x scallops (", Sprintf("%g", 2 * scallops),
+                   ") must be a multiple of the ", Str(names[L]), " leaflet's chords + 1 (",
+                   Sprintf("%g", n + 1), ")"));
     EndIf
   EndIf
   // grid of patch corners: annulus points ca[i], free-edge points cf[i], i = 0..m

@@ -25,6 +25,15 @@ foreach(_case IN LISTS _geometry_cases)
   set_tests_properties(geometry.${_case} PROPERTIES LABELS "unit;geometry" TIMEOUT 120)
 endforeach()
 
+# Bad input: pleats that do not divide the leaflets' sections are refused with a message that
+# names the parameter and the leaflet.
+add_test(NAME geometry.mitral_valve_bad_scallops
+         COMMAND "${IB_GMSH_EXE}" -2 "${CMAKE_SOURCE_DIR}/geometry/mitral_valve.geo"
+                 -setnumber scallop_depth 2 -setnumber scallops 4 -setnumber mesh_size 1.5
+                 -format msh41 -o "${CMAKE_CURRENT_BINARY_DIR}/work/bad_scallops.msh")
+set_tests_properties(geometry.mitral_valve_bad_scallops PROPERTIES LABELS "unit;geometry" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "2 x scallops \\(8\\) must be a multiple of the anterior leaflet's chords \\+ 1 \\(3\\)")
+
 # The examples' flow waveforms: mean flow = the setting, the shape of Section 3.2.1.
 add_test(NAME geometry.flow_waveforms
          COMMAND "${IB_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/check_waveforms.py")

@@ -22,6 +22,7 @@ ib_add_test(NAME test_static_contact SOURCES statics/test_static_contact.cpp
             LIBS ib::statics ib_test_membrane_cases)
 ib_add_test(NAME test_static_load_path SOURCES statics/test_static_load_path.cpp
             LIBS ib::statics ib_test_membrane_cases)
+ib_add_test(NAME test_linear_solve SOURCES statics/test_linear_solve.cpp LIBS ib::statics)
 ib_add_test(NAME test_static_ptc SOURCES statics/test_static_ptc.cpp
             LIBS ib::statics ib_test_membrane_cases)
 ib_add_test(NAME test_static_refinement SOURCES statics/test_static_refinement.cpp
