@@ -72,16 +72,20 @@ void spread_point(const double* w, const std::int32_t* idx, const double (&F)[3]
   }
 }
 
-// Interpolation at the points [begin, end): out is NC x #points.
-template <class Kernel, int NC>
+// Interpolation at the points [begin, end): out is NC x #points, or with Mean (q holds two
+// fields of NC/2 components each) NC/2 x #points of the mean of the two fields.
+template <class Kernel, int NC, bool Mean = false>
 void interpolate_points(const DeltaWeights& W, const std::array<const double*, NC>& q,
                         Index begin, Index end, double* out) {
   constexpr int S = Kernel::support;
+  constexpr int NO = Mean ? NC / 2 : NC;
   for (Index p = begin; p < end; ++p) {
     const double* w = W.w.data() + 3 * S * p;
     const std::int32_t* idx = W.idx.data() + 3 * S * p;
-    if (contiguous_x<S>(idx)) interpolate_point<S, NC, true>(w, idx, q, out + NC * p);
-    else interpolate_point<S, NC, false>(w, idx, q, out + NC * p);
+    double value[NC];
+    if (contiguous_x<S>(idx)) interpolate_point<S, NC, true>(w, idx, q, value);
+    else interpolate_point<S, NC, false>(w, idx, q, value);
+    for (int m = 0; m < NO; ++m) out[NO * p + m] = Mean ? 0.5 * (value[m] + value[m + NO]) : value[m];
   }
 }
 
@@ -101,11 +105,11 @@ void spread_points(const DeltaWeights& W, const double* F, const std::int32_t* o
   }
 }
 
-template <class Kernel, int NC>
+template <class Kernel, int NC, bool Mean = false>
 void interpolate_all(const DeltaWeights& W, const std::array<const double*, NC>& q,
                      ThreadPool& pool, double* out) {
   pool.parallel_for(W.num_points, [&](Index begin, Index end, int) {
-    interpolate_points<Kernel, NC>(W, q, begin, end, out);
+    interpolate_points<Kernel, NC, Mean>(W, q, begin, end, out);
   });
 }
 
@@ -161,6 +165,16 @@ void interpolate(const DeltaWeights& weights, const VectorField& u, ThreadPool& 
   U.resize(3, weights.num_points);
   with_kernel(weights.kernel, [&](auto k) {
     interpolate_all<decltype(k), 3>(weights, {u[0].data(), u[1].data(), u[2].data()}, pool, U.data());
+  });
+}
+
+void interpolate_mean(const DeltaWeights& weights, const VectorField& a, const VectorField& b,
+                      ThreadPool& pool, Eigen::Matrix3Xd& U) {
+  U.resize(3, weights.num_points);
+  with_kernel(weights.kernel, [&](auto k) {
+    interpolate_all<decltype(k), 6, true>(
+        weights, {a[0].data(), a[1].data(), a[2].data(), b[0].data(), b[1].data(), b[2].data()}, pool,
+        U.data());
   });
 }
 

@@ -19,6 +19,10 @@ namespace ib {
 // U (3 x #points) = J u at the points of `weights` (resized).
 void interpolate(const DeltaWeights& weights, const VectorField& u, ThreadPool& pool,
                  Eigen::Matrix3Xd& U);
+// U = J (a + b) / 2 without forming a + b on the grid (one pass over the points instead of
+// one over the grid: the midpoint velocity of the IB step).
+void interpolate_mean(const DeltaWeights& weights, const VectorField& a, const VectorField& b,
+                      ThreadPool& pool, Eigen::Matrix3Xd& U);
 // s (#points) = J q.
 void interpolate(const DeltaWeights& weights, const ScalarField& q, ThreadPool& pool,
                  Eigen::VectorXd& s);

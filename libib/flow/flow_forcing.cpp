@@ -24,9 +24,9 @@ FlowForcing::FlowForcing(const Grid& grid, const FlowSpec& spec, double density,
 
 double FlowForcing::u_max(double t) const { return spec_.waveform.at(t) / shape_flux_; }
 
-void FlowForcing::add(double t, const VectorField& u, VectorField& f) const {
+void FlowForcing::add(double t, const VectorField& u, VectorField& f, double scale) const {
   const int ax = spec_.tube.axis;
-  const double k = kappa_;
+  const double k = scale * kappa_;
   const auto damp = [&](Index c) {
     for (int d = 0; d < 3; ++d) f[d][c] -= k * u[d][c];
   };

@@ -29,8 +29,9 @@ class FlowForcing {
  public:
   FlowForcing(const Grid& grid, const FlowSpec& spec, double density, double dt);
 
-  // Adds the force density [N/m^3] at time t for velocity u to f (the BodyForce signature).
-  void add(double t, const VectorField& u, VectorField& f) const;
+  // Adds scale times the force density [N/m^3] at time t for velocity u to f (the
+  // BodyForce signature; scale = 1/rho gives the acceleration).
+  void add(double t, const VectorField& u, VectorField& f, double scale = 1.0) const;
 
   double u_max(double t) const;  // centreline target velocity [m/s]
   double kappa() const { return kappa_; }

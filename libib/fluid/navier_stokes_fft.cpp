@@ -92,45 +92,69 @@ void add_convective_flux(double* o, const double* dc, const double* dp, const do
   for (int i = 0; i < n; ++i) o[i] += q * (dc[i] * (ap[i] - am[i]) + dp[i] * ap[i] - dm[i] * am[i]);
 }
 
+// N(u) on the row r of all three components: o[a] points at the row of component a.
+void convection_row(const Grid& g, const VectorField& u, const RowNeighbours& r, double* const (&o)[3]) {
+  const int nx = g.n[0];
+  const double q[3] = {0.25 / g.h(0), 0.25 / g.h(1), 0.25 / g.h(2)};
+  const Index plus[3] = {0, r.yp, r.zp}, minus[3] = {0, r.ym, r.zm};
+  const double* ux = u[0].data() + r.row;
+  for (int a = 0; a < 3; ++a) {
+    const double* ua = u[a].data();
+    double* oa = o[a];
+    std::fill(oa, oa + nx, 0.0);
+    // y and z: the neighbour rows
+    for (int d = 1; d < 3; ++d) {
+      const double* ud = u[d].data();
+      add_convective_flux(oa, ud + r.row, ud + plus[d], ud + minus[d], ua + plus[d], ua + minus[d], q[d], nx);
+    }
+    // x: interior nodes shifted by one, the two end nodes wrapped
+    const double* ar = ua + r.row;
+    add_convective_flux(oa + 1, ux + 1, ux + 2, ux, ar + 2, ar, q[0], nx - 2);
+    for (int i : {0, nx - 1}) {
+      const int ip = i + 1 == nx ? 0 : i + 1, im = i == 0 ? nx - 1 : i - 1;
+      oa[i] += q[0] * (ux[i] * (ar[ip] - ar[im]) + ux[ip] * ar[ip] - ux[im] * ar[im]);
+    }
+  }
+}
+
 }  // namespace
 
 void NavierStokesFft::convection(const VectorField& u, VectorField& N) {
   const Grid& g = grid();
   if (N.size() != g.size()) N = VectorField(g);
-  const int nx = g.n[0];
-  const double q[3] = {0.25 / g.h(0), 0.25 / g.h(1), 0.25 / g.h(2)};
   for_each_row(g, pool_, [&](const RowNeighbours& r) {
-    for (int a = 0; a < 3; ++a) {
-      double* o = N[a].data() + r.row;
-      const double* ua = u[a].data();
-      std::fill(o, o + nx, 0.0);
-      // y and z: the neighbour rows
-      const Index plus[3] = {0, r.yp, r.zp}, minus[3] = {0, r.ym, r.zm};
-      for (int d = 1; d < 3; ++d) {
-        const double* ud = u[d].data();
-        add_convective_flux(o, ud + r.row, ud + plus[d], ud + minus[d], ua + plus[d], ua + minus[d], q[d], nx);
-      }
-      // x: interior nodes shifted by one, the two end nodes wrapped
-      const double* ux = u[0].data() + r.row;
-      const double* ar = ua + r.row;
-      add_convective_flux(o + 1, ux + 1, ux + 2, ux, ar + 2, ar, q[0], nx - 2);
-      for (int i : {0, nx - 1}) {
-        const int ip = i + 1 == nx ? 0 : i + 1, im = i == 0 ? nx - 1 : i - 1;
-        o[i] += q[0] * (ux[i] * (ar[ip] - ar[im]) + ux[ip] * ar[ip] - ux[im] * ar[im]);
-      }
-    }
+    double* const o[3] = {N[0].data() + r.row, N[1].data() + r.row, N[2].data() + r.row};
+    convection_row(g, u, r, o);
   });
 }
 
 void NavierStokesFft::advance(const VectorField& u, const VectorField& g, double dt,
                               VectorField& u_next) {
+  solve_step(u, g, nullptr, nullptr, dt, u_next);
+}
+
+void NavierStokesFft::advance(const VectorField& u, const VectorField& g, const VectorField& N_prev,
+                              VectorField& N, double dt, VectorField& u_next) {
+  if (N.size() != grid().size()) N = VectorField(grid());
+  solve_step(u, g, &N_prev, &N, dt, u_next);
+}
+
+void NavierStokesFft::solve_step(const VectorField& u, const VectorField& g, const VectorField* N_prev,
+                                 VectorField* N, double dt, VectorField& u_next) {
   const Grid& gr = grid();
   const double a = 0.5 * dt * params_.viscosity / params_.density;
   const int nx = gr.n[0];
   const double w[3] = {a / (gr.h(0) * gr.h(0)), a / (gr.h(1) * gr.h(1)), a / (gr.h(2) * gr.h(2))};
   const double centre = 1.0 - 2.0 * (w[0] + w[1] + w[2]);
-  // rhs = (I + a L) u + dt g, with the 7-point L (contiguous loops along x, ends wrapped).
+  const bool first = N && N_prev->size() != gr.size();  // AB2's first step: N_prev := N(u)
+  // rhs = (I + a L) u + dt g, with the 7-point L (contiguous loops along x, ends wrapped),
+  // minus dt (3/2 N - 1/2 N_prev) when convecting: each row's N is made while its
+  // neighbour rows are still in cache.
   for_each_row(gr, pool_, [&](const RowNeighbours& r) {
+    if (N) {
+      double* const o[3] = {(*N)[0].data() + r.row, (*N)[1].data() + r.row, (*N)[2].data() + r.row};
+      convection_row(gr, u, r, o);
+    }
     for (int d = 0; d < 3; ++d) {
       const double* U = u[d].data();
       const double* G = g[d].data() + r.row;
@@ -144,6 +168,11 @@ void NavierStokesFft::advance(const VectorField& u, const VectorField& g, double
         const int ip = i + 1 == nx ? 0 : i + 1, im = i == 0 ? nx - 1 : i - 1;
         R[i] = centre * C[i] + w[0] * (C[ip] + C[im]) + w[1] * (Yp[i] + Ym[i]) + w[2] * (Zp[i] + Zm[i]) +
                dt * G[i];
+      }
+      if (N) {
+        const double* Nn = (*N)[d].data() + r.row;
+        const double* Np = (first ? *N : *N_prev)[d].data() + r.row;
+        for (int i = 0; i < nx; ++i) R[i] -= dt * (1.5 * Nn[i] - 0.5 * Np[i]);
       }
     }
   });

@@ -54,6 +54,14 @@ class NavierStokesFft {
   // u_next = P (I - a L)^{-1} [(I + a L) u + dt g]  (u_next must not alias u or g).
   void advance(const VectorField& u, const VectorField& g, double dt, VectorField& u_next);
 
+  // The same step with Adams-Bashforth-2 convection folded in:
+  //   u_next = P (I - a L)^{-1} [(I + a L) u + dt (g - 3/2 N(u) + 1/2 N_prev)],
+  // N (resized) = N(u) for the next step; an empty N_prev stands for N(u) (first step).
+  // One pass over the grid computes N, the stencil and the right-hand side row by row, so
+  // N is never read back (docs/benchmarks.md: the grid passes of a step).
+  void advance(const VectorField& u, const VectorField& g, const VectorField& N_prev,
+               VectorField& N, double dt, VectorField& u_next);
+
   // u <- u + P (I - a L)^{-1} dt g: the response of advance() to a further force g added
   // to its right-hand side (advance is linear in g), e.g. a direct-forcing correction
   // computed from advance's result. Same a = dt mu / (2 rho) as advance.
@@ -76,6 +84,11 @@ class NavierStokesFft {
   // Applies, per wavenumber, r <- factor(lambda) * P r with the symbols above.
   template <class Factor>
   void project_spectral(Factor factor);
+
+  // rhs_ = (I + a L) u + dt g (- dt (3/2 N(u) - 1/2 N_prev), N = N(u), when N is given),
+  // then u_next = P (I - a L)^{-1} rhs_.
+  void solve_step(const VectorField& u, const VectorField& g, const VectorField* N_prev,
+                  VectorField* N, double dt, VectorField& u_next);
 
   FluidParams params_;
   ThreadPool& pool_;

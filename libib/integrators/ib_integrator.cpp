@@ -207,29 +207,7 @@ struct IbIntegrator::Impl {
         }
       }
     }
-    if (body_force) {
-      VectorField& body = u_next;  // free at this point of the step
-      body.fill(0.0);
-      body_force(t, u, body);
-      const double inv_rho = 1.0 / params.density;
-      for (int d = 0; d < 3; ++d)
-        for (Index c = 0; c < grid.size(); ++c) f[d][c] += inv_rho * body[d][c];
-    }
-  }
-
-  // f <- f - (3/2 N^n - 1/2 N^{n-1}) with N^n = N(u) (stored in N); first step: N^{-1} = N^n.
-  void subtract_convection(const VectorField& u, const VectorField& N_prev) {
-    fluid.convection(u, N);
-    const bool first = N_prev.size() != grid.size();
-    const VectorField& Nm = first ? N : N_prev;
-    pool.parallel_for(grid.size(), [&](Index begin, Index end, int) {
-      for (int d = 0; d < 3; ++d) {
-        double* g = f[d].data();
-        const double* a = N[d].data();
-        const double* b = Nm[d].data();
-        for (Index c = begin; c < end; ++c) g[c] -= 1.5 * a[c] - 0.5 * b[c];
-      }
-    });
+    if (body_force) body_force(t, u, 1.0 / params.density, f);
   }
 };
 
@@ -264,18 +242,17 @@ void IbIntegrator::step(IbState& s, double dt) {
   m.spread_force(m.w_moving, t_half, s.u);
 
   // g = f / rho - (3/2 N(u^n) - 1/2 N(u^{n-1}));  u^{n+1} = P (I - aL)^{-1} [(I + aL) u^n + dt g]
-  if (m.params.convection) m.subtract_convection(s.u, s.convection_prev);
-  m.fluid.advance(s.u, m.f, dt, m.u_next);
+  if (m.params.convection) m.fluid.advance(s.u, m.f, s.convection_prev, m.N, dt, m.u_next);
+  else m.fluid.advance(s.u, m.f, dt, m.u_next);
   if (m.holds_fixed()) m.hold_fixed_points(dt);
 
-  // X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1}) / 2
+  // X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1}) / 2, the mean interpolated from both
+  // fields at the points rather than formed on the whole grid (one grid pass fewer)
   std::swap(s.u, m.u_next);  // s.u = u^{n+1}, u_next = u^n
-  for (int d = 0; d < 3; ++d) {
-    double* a = m.u_next[d].data();
-    const double* b = s.u[d].data();
-    for (Index c = 0; c < m.grid.size(); ++c) a[c] = 0.5 * (a[c] + b[c]);
+  {
+    PhaseTimer timer(m.times.interpolate);
+    ib::interpolate_mean(m.w_moving, m.u_next, s.u, m.pool, m.U);
   }
-  m.interpolate_moving(m.u_next, m.w_moving, m.U);
   m.move(s.X, dt, m.U, m.X_half);
   std::swap(s.X, m.X_half);
 

@@ -88,9 +88,11 @@ struct IbState {
 // A state at rest: t = 0, the given points, u = 0.
 IbState make_state(const Grid& grid, Eigen::Matrix3Xd X);
 
-// Adds an Eulerian force density [N/m^3] at time t (e.g. a flow-forcing zone) to f, given
-// the current velocity u. Called once per step at t^{n+1/2} (with u = u^n) and by pressure().
-using BodyForce = std::function<void(double t, const VectorField& u, VectorField& f)>;
+// Adds scale times an Eulerian force density [N/m^3] at time t (e.g. a flow-forcing zone)
+// to f, given the current velocity u (the integrator passes scale = 1/rho and adds straight
+// into its acceleration field). Called once per step at t^{n+1/2} (with u = u^n) and by
+// pressure().
+using BodyForce = std::function<void(double t, const VectorField& u, double scale, VectorField& f)>;
 
 // Wall-clock seconds spent in each phase, summed over steps.
 struct PhaseTimes {

@@ -239,7 +239,8 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   std::optional<FlowForcing> forcing;
   if (scene.flow) {
     forcing.emplace(grid, *scene.flow, params.density, scene.time.dt);
-    integ.set_body_force([&f = *forcing](double t, const VectorField& u, VectorField& out) { f.add(t, u, out); });
+    integ.set_body_force(
+        [&f = *forcing](double t, const VectorField& u, double scale, VectorField& out) { f.add(t, u, out, scale); });
   }
   std::optional<FlowProbes> flow_probes;
   if (!scene.flow_probes.empty()) {

@@ -115,6 +115,26 @@ TEST(SpreadInterpolate, InterpolationIsExactForConstantAndLinearFields) {
   }
 }
 
+// interpolate_mean(a, b) is J (a + b) / 2 (the IB step's midpoint velocity) to round-off.
+TEST(SpreadInterpolate, InterpolateMeanIsTheInterpolatedMean) {
+  ThreadPool pool(2);
+  const VectorField a = random_field(11), b = random_field(12);
+  VectorField mean(grid);
+  for (int d = 0; d < 3; ++d)
+    for (Index c = 0; c < grid.size(); ++c) mean[d][c] = 0.5 * (a[d][c] + b[d][c]);
+  for (KernelType k : all_kernels) {
+    const Eigen::Matrix3Xd X = random_points(500, 13);
+    DeltaWeights w;
+    compute_weights(grid, k, X, pool, w);
+    Eigen::Matrix3Xd U_ref, U;
+    interpolate(w, mean, pool, U_ref);
+    interpolate_mean(w, a, b, pool, U);
+    const double err = (U - U_ref).cwiseAbs().maxCoeff();
+    fmt::print("{:>8}: max |J (a+b)/2 - interpolate_mean(a, b)| = {:.1e}\n", to_string(k), err);
+    EXPECT_LT(err, 1e-14);
+  }
+}
+
 TEST(SpreadInterpolate, PositionsWrapPeriodically) {
   ThreadPool pool(1);
   const VectorField u = random_field(5);

@@ -24,7 +24,7 @@ TEST(FlowForcing, DeliversTheSteadyFlowRateWithinTwoPercent) {
   auto c = tube_case(16, steady(Q));
   IbIntegrator integ(c.grid, c.params, {});
   FlowForcing forcing(c.grid, c.spec, c.params.density, c.dt);
-  integ.set_body_force([&](double t, const VectorField& u, VectorField& f) { forcing.add(t, u, f); });
+  integ.set_body_force([&](double t, const VectorField& u, double scale, VectorField& f) { forcing.add(t, u, f, scale); });
   IbState s = make_state(c.grid, Eigen::Matrix3Xd(3, 0));  // at rest: the zone must start the flow
   const SectionProbe section(c.grid, c.spec.tube);
   std::printf("  t [s]      Q(z=0.75) / F\n");
@@ -52,7 +52,7 @@ TEST(FlowForcing, FollowsAVaryingWaveformWithinTwoPercent) {
   c.dt *= 0.5;  // halves the zone's lag (0.2 % of F at dt = 2.5e-4 R^2 / nu)
   IbIntegrator integ(c.grid, c.params, {});
   FlowForcing forcing(c.grid, c.spec, c.params.density, c.dt);
-  integ.set_body_force([&](double t, const VectorField& u, VectorField& f) { forcing.add(t, u, f); });
+  integ.set_body_force([&](double t, const VectorField& u, double scale, VectorField& f) { forcing.add(t, u, f, scale); });
   IbState s = make_state(c.grid, Eigen::Matrix3Xd(3, 0));
   test::set_poiseuille(c.grid, c.spec.tube, forcing.u_max(0.0), s.u);
   const SectionProbe section(c.grid, c.spec.tube);
@@ -85,7 +85,7 @@ TEST(FlowForcing, PoiseuillePressureDropConvergesUnderRefinement) {
     auto c = tube_case(n, steady(Q));
     IbIntegrator integ(c.grid, c.params, {});
     FlowForcing forcing(c.grid, c.spec, c.params.density, c.dt);
-    integ.set_body_force([&](double t, const VectorField& u, VectorField& f) { forcing.add(t, u, f); });
+    integ.set_body_force([&](double t, const VectorField& u, double scale, VectorField& f) { forcing.add(t, u, f, scale); });
     IbState s = make_state(c.grid, Eigen::Matrix3Xd(3, 0));
     test::set_poiseuille(c.grid, c.spec.tube, forcing.u_max(0.0), s.u);
     for (int k = 0; k < 300; ++k) integ.step(s, c.dt);

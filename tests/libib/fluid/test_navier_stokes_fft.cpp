@@ -143,5 +143,33 @@ TEST(NavierStokesFft, SkewSymmetricConvectionIsEnergyNeutral) {
   EXPECT_EQ(m, 0.0);
 }
 
+// The fused step (AB2 convection folded into the right-hand side, N computed on the way)
+// must equal the unfused sequence: N = N(u), g' = g - 3/2 N + 1/2 N_prev, advance(u, g').
+TEST(NavierStokesFft, FusedConvectionStepEqualsConvectionThenAdvance) {
+  ThreadPool pool(2);
+  NavierStokesFft ns(grid, {1000.0, 1e-3, true}, pool, FftPlanning::estimate);
+  VectorField u = random_field(grid, 7), g = random_field(grid, 8), N_prev = random_field(grid, 9);
+  ns.project(u);
+  const double dt = 1e-3;
+  for (bool first : {false, true}) {
+    const VectorField none;
+    const VectorField& prev = first ? none : N_prev;
+    VectorField N_ref, g_ref(grid), next_ref, N, next;
+    ns.convection(u, N_ref);
+    const VectorField& Nm = first ? N_ref : N_prev;
+    for (int d = 0; d < 3; ++d)
+      for (Index c = 0; c < grid.size(); ++c) g_ref[d][c] = g[d][c] - (1.5 * N_ref[d][c] - 0.5 * Nm[d][c]);
+    ns.advance(u, g_ref, dt, next_ref);
+    ns.advance(u, g, prev, N, dt, next);
+    double scale = 0.0;
+    for (int d = 0; d < 3; ++d) scale = std::max(scale, max_abs(next_ref[d]));
+    const double e_next = max_diff(next, next_ref) / scale, e_N = max_diff(N, N_ref);
+    fmt::print("fused AB2 step ({} step): max |u - u_ref| / max |u_ref| = {:.1e}, max |N - N_ref| = {:.1e}\n",
+               first ? "first" : "later", e_next, e_N);
+    EXPECT_EQ(e_N, 0.0);  // the same arithmetic, row by row
+    EXPECT_LT(e_next, 1e-14);
+  }
+}
+
 }  // namespace
 }  // namespace ib

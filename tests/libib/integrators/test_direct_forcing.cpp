@@ -74,7 +74,9 @@ Outcome run_channel(int n, double dt, double T, double tether_stiffness = 0.0) {
     for (Index p = 0; p < c.X.cols(); ++p) params.fixed_points.push_back(p);
   }
   IbIntegrator integrator(c.grid, params, models);
-  integrator.set_body_force([](double, const VectorField&, VectorField& f) { f[0].fill(G); });
+  integrator.set_body_force([](double, const VectorField&, double scale, VectorField& f) {
+    for (Index c = 0; c < f.size(); ++c) f[0][c] += scale * G;
+  });
   IbState s = make_state(c.grid, c.X);
   const int steps = int(std::lround(T / dt));
   for (int k = 0; k < steps; ++k) integrator.step(s, dt);
@@ -187,7 +189,9 @@ TEST(DirectForcing, HeldCylinderSlipFallsWithIterations) {
       params.direct_forcing_iterations = iterations;
       for (Index p = 0; p < X.cols(); ++p) params.fixed_points.push_back(p);
       IbIntegrator integrator(grid, params, {});
-      integrator.set_body_force([](double, const VectorField&, VectorField& f) { f[0].fill(G); });
+      integrator.set_body_force([](double, const VectorField&, double scale, VectorField& f) {
+        for (Index c = 0; c < f.size(); ++c) f[0][c] += scale * G;
+      });
       IbState s = make_state(grid, X);
       for (int k = 0; k < 100; ++k) integrator.step(s, 2e-3);
       const double speed = integrator.max_speed(s);

@@ -167,9 +167,9 @@ TEST(IbIntegrator, AnExternalForceAddsMomentumFdt) {
 TEST(IbIntegrator, BodyForceAddsMomentum) {
   IbIntegrator integrator(grid, test_params(true), {});
   const Eigen::Vector3d b(1.0, 0.0, -2.0);  // N/m^3
-  integrator.set_body_force([&](double, const VectorField&, VectorField& f) {
+  integrator.set_body_force([&](double, const VectorField&, double scale, VectorField& f) {
     for (int d = 0; d < 3; ++d)
-      for (Index c = 0; c < f.size(); ++c) f[d][c] += b[d];
+      for (Index c = 0; c < f.size(); ++c) f[d][c] += scale * b[d];
   });
   IbState s = make_state(grid, Eigen::Matrix3Xd(3, 0));
   for (int n = 0; n < 5; ++n) integrator.step(s, 0.1);
