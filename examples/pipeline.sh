@@ -43,11 +43,14 @@ network() {  # network MESH CONFIG OUT.json [fibregen options]: also writes OUT.
 }
 
 solve_and_post() {  # solve_and_post SCENE CASE NETWORK [ibpost options]: out/CASE, out/CASE/post
+  # FFT plans: $IB_FFT_PLANNING, else measure (docs/benchmarks.md: patient plans cut a flow
+  # cycle's FFT time by a quarter for ~8 s of planning once per grid, kept in the wisdom file)
   local scene=$1 case=$2 net=$3; shift 3
   if [[ -z "$IBSOLVE" ]]; then say "ibsolve not built yet: skipping $case"; return 0; fi
   rm -rf "${out:?}/$case"
   say "ibsolve $scene -> out/$case"
-  if ! "$IBSOLVE" "$here/$scene" --output "$out/$case" --threads "${IB_THREADS:-1}"; then
+  if ! "$IBSOLVE" "$here/$scene" --output "$out/$case" --threads "${IB_THREADS:-1}" \
+    --fft-planning "${IB_FFT_PLANNING:-measure}"; then
     say "ibsolve failed on $scene (see above)"; return 1
   fi
   if [[ -z "$IBPOST" ]]; then say "ibpost not built yet: skipping the post-processing"; return 0; fi

@@ -47,7 +47,7 @@ dynamic_meshes() {
 
 dynamic_case() {  # dynamic_case flowN: one cycle of that flow setting in the tube
   dynamic_meshes || return 0
-  solve_and_post "scene_$1.json" "$1" "$out/valve_dynamic.json"
+  IB_FFT_PLANNING=${IB_FFT_PLANNING:-patient} solve_and_post "scene_$1.json" "$1" "$out/valve_dynamic.json"
 }
 
 run_valve_cases() {  # run_valve_cases [CASE ...] (default: quick)

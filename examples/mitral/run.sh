@@ -11,7 +11,8 @@
 #
 # Tools are taken from $IB_TOOLS, else from PATH, else from build/tools or build-*/tools of
 # this checkout (examples/pipeline.sh). A stage whose tool is missing is skipped with a
-# message. Everything lands in examples/mitral/out/ (git-ignored). IB_THREADS=2 for two threads.
+# message. Everything lands in examples/mitral/out/ (git-ignored). IB_THREADS=2 for two threads;
+# IB_FFT_PLANNING=estimate|measure|patient (default: patient for the flow cycles, else measure).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 example=mitral
