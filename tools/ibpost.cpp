@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
   app.add_option("--probe-area", o.probe_columns.orifice_area,
                  "probes.csv column: orifice (open) area [m^2]")->capture_default_str();
   app.add_option("--open-fraction", o.probe_columns.open_fraction,
-                 "the valve counts as open above this fraction of its largest orifice area")
+                 "the valve counts as open above this fraction of the way from its smallest orifice area to its largest")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   app.add_option("--snapshot", snapshot, "fluid snapshot (.vti) for the velocity picture "
                  "(default: the .vti in RESULTS_DIR nearest the chosen frame's step)");

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -111,14 +112,17 @@ ValveEvents valve_events(const ProbeSeries& p, const ProbeColumns& cols) {
   const auto& a = p.columns[area];
   if (a.empty()) return ev;
   TimedValue max{a[0], p.time[0]};
-  for (std::size_t i = 1; i < a.size(); ++i)
+  double min = a[0];
+  for (std::size_t i = 1; i < a.size(); ++i) {
     if (a[i] > max.value) max = {a[i], p.time[i]};
+    min = std::min(min, a[i]);
+  }
   ev.max_orifice_area = max;
-  if (max.value <= 0) {
-    ev.notes.push_back("the orifice area never becomes positive: the valve never opens");
+  if (!(max.value > min)) {
+    ev.notes.push_back(fmt::format("the orifice area stays at {:.4g} m^2: the valve neither opens nor closes", min));
     return ev;
   }
-  ev.open_threshold = cols.open_fraction * max.value;
+  ev.open_threshold = min + cols.open_fraction * (max.value - min);
   bool open = a[0] > ev.open_threshold;
   for (std::size_t i = 1; i < a.size(); ++i) {
     const bool now = a[i] > ev.open_threshold;

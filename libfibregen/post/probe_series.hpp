@@ -32,7 +32,9 @@ struct ProbeColumns {
   std::string pressure_difference = "dp_valve";
   std::string flow = "flow";
   std::string orifice_area = "orifice_area";
-  double open_fraction = 0.1;  // open when the orifice area exceeds this fraction of its max
+  // open when the orifice area exceeds min + open_fraction (max - min) of its series (measured
+  // from the minimum: the probe's area includes the section outside the closed leaflets)
+  double open_fraction = 0.1;
 };
 
 struct TimedValue {
@@ -44,7 +46,7 @@ struct ValveEvents {
   std::optional<TimedValue> peak_pressure_difference;  // largest |dp_valve| (value signed)
   std::optional<TimedValue> peak_flow;                 // largest |flow| (value signed)
   std::optional<TimedValue> max_orifice_area;
-  double open_threshold = 0.0;          // [m^2], open_fraction * max area
+  double open_threshold = 0.0;          // [m^2], min + open_fraction (max - min) of the area
   std::vector<double> opening_times;    // upward crossings of the threshold [s]
   std::vector<double> closing_times;    // downward crossings [s]
   std::vector<std::string> notes;       // why something is absent

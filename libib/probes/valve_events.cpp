@@ -9,8 +9,9 @@ ValveTimes valve_times(const std::vector<double>& t, const std::vector<double>& 
   if (t.size() != a.size()) throw std::invalid_argument("valve_times: t and a differ in size");
   ValveTimes v;
   if (a.empty()) return v;
-  v.threshold = fraction * *std::max_element(a.begin(), a.end());
-  if (!(v.threshold > 0.0)) return v;  // never open
+  const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
+  if (!(*hi > *lo)) return v;  // the area never changes: no events
+  v.threshold = *lo + fraction * (*hi - *lo);
   for (std::size_t i = 1; i < a.size(); ++i) {
     const bool was = a[i - 1] > v.threshold, is = a[i] > v.threshold;
     if (was == is) continue;

@@ -354,7 +354,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   times.loop = seconds_since(t_loop);
   if (flow_probes && !opt.quiet)
     for (const auto& [name, v] : flow_probes->valve_times())
-      spdlog::info("{}: opening times [{}] s, closing times [{}] s (threshold {:.4g} m^2, 10 % of the max)", name,
+      spdlog::info("{}: opening times [{}] s, closing times [{}] s (threshold {:.4g} m^2: 10 % of the way from the smallest area to the largest)", name,
                    fmt::join(v.opening, ", "), fmt::join(v.closing, ", "), v.threshold);
 
   // ---- finish ------------------------------------------------------------------------------

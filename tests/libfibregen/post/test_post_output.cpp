@@ -257,5 +257,26 @@ TEST(StagedOutput, LeavesNothingOnFailureAndReplacesOnCommit) {
   fs::remove_all(root);
 }
 
+// The orifice probe's area includes the tube section outside the closed leaflets: the same
+// opening on top of a constant area gives the same times (threshold from the minimum).
+TEST(ValveEvents, OpeningTimesDoNotDependOnTheClosedArea) {
+  ProbeSeries p;
+  p.names = {"orifice_area"};
+  p.time = {0, 1, 2, 3, 4};
+  for (double closed : {0.0, 2.0e-3}) {
+    p.columns = {{closed, closed + 2e-4, closed + 4e-4, closed + 1e-4, closed}};
+    const ValveEvents v = valve_events(p, ProbeColumns{});
+    ASSERT_EQ(v.opening_times.size(), 1u) << closed;
+    ASSERT_EQ(v.closing_times.size(), 1u) << closed;
+    EXPECT_NEAR(v.open_threshold, closed + 0.4e-4, 1e-15);
+    EXPECT_NEAR(v.opening_times[0], 0.2, 1e-9);
+    EXPECT_NEAR(v.closing_times[0], 3.6, 1e-9);
+  }
+  p.columns = {{2e-3, 2e-3, 2e-3, 2e-3, 2e-3}};  // never changes: no events, a note
+  const ValveEvents still = valve_events(p, ProbeColumns{});
+  EXPECT_TRUE(still.opening_times.empty());
+  EXPECT_FALSE(still.notes.empty());
+}
+
 }  // namespace
 }  // namespace fg

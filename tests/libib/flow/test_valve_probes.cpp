@@ -93,6 +93,17 @@ TEST(ValveTimes, FindsOpeningAndClosingCrossings) {
     EXPECT_NEAR(v.opening[k], k + t_open, 1.0e-5);  // linear interpolation of a smooth curve
     EXPECT_NEAR(v.closing[k], k + 0.5 - t_open, 1.0e-5);
   }
+  // A closed valve in a tube already shows the disc outside its leaflets: the same series on
+  // top of a constant area gives the same times (the threshold counts from the minimum).
+  std::vector<double> offset(a);
+  for (double& x : offset) x += 5.0;
+  const auto vo = valve_times(t, offset, 0.1);
+  EXPECT_NEAR(vo.threshold, 5.1, 1e-6);
+  ASSERT_EQ(vo.opening.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(vo.opening[std::size_t(k)], v.opening[std::size_t(k)], 1e-12);
+    EXPECT_NEAR(vo.closing[std::size_t(k)], v.closing[std::size_t(k)], 1e-12);
+  }
   // A valve that never opens has no events; a series that starts open has a closing first.
   EXPECT_TRUE(valve_times(t, std::vector<double>(t.size(), 0.0)).opening.empty());
   std::vector<double> b(a.begin() + 250, a.end());
