@@ -130,18 +130,26 @@ void NavierStokesFft::convection(const VectorField& u, VectorField& N) {
 
 void NavierStokesFft::advance(const VectorField& u, const VectorField& g, double dt,
                               VectorField& u_next) {
-  solve_step(u, g, nullptr, nullptr, dt, u_next);
+  build_rhs(u, &g, nullptr, nullptr, dt);
+  finish_step(dt, u_next);
 }
 
 void NavierStokesFft::advance(const VectorField& u, const VectorField& g, const VectorField& N_prev,
                               VectorField& N, double dt, VectorField& u_next) {
-  if (N.size() != grid().size()) N = VectorField(grid());
-  solve_step(u, g, &N_prev, &N, dt, u_next);
+  build_rhs(u, &g, &N_prev, &N, dt);
+  finish_step(dt, u_next);
 }
 
-void NavierStokesFft::solve_step(const VectorField& u, const VectorField& g, const VectorField* N_prev,
-                                 VectorField* N, double dt, VectorField& u_next) {
+VectorField& NavierStokesFft::begin_step(const VectorField& u, const VectorField* N_prev, VectorField* N,
+                                         double dt) {
+  build_rhs(u, nullptr, N_prev, N, dt);
+  return rhs_;
+}
+
+void NavierStokesFft::build_rhs(const VectorField& u, const VectorField* g, const VectorField* N_prev,
+                                VectorField* N, double dt) {
   const Grid& gr = grid();
+  if (N && N->size() != gr.size()) *N = VectorField(gr);
   const double a = 0.5 * dt * params_.viscosity / params_.density;
   const int nx = gr.n[0];
   const double w[3] = {a / (gr.h(0) * gr.h(0)), a / (gr.h(1) * gr.h(1)), a / (gr.h(2) * gr.h(2))};
@@ -157,17 +165,18 @@ void NavierStokesFft::solve_step(const VectorField& u, const VectorField& g, con
     }
     for (int d = 0; d < 3; ++d) {
       const double* U = u[d].data();
-      const double* G = g[d].data() + r.row;
       const double* C = U + r.row;
       const double *Yp = U + r.yp, *Ym = U + r.ym, *Zp = U + r.zp, *Zm = U + r.zm;
       double* R = rhs_[d].data() + r.row;
       for (int i = 1; i < nx - 1; ++i)
-        R[i] = centre * C[i] + w[0] * (C[i + 1] + C[i - 1]) + w[1] * (Yp[i] + Ym[i]) +
-               w[2] * (Zp[i] + Zm[i]) + dt * G[i];
+        R[i] = centre * C[i] + w[0] * (C[i + 1] + C[i - 1]) + w[1] * (Yp[i] + Ym[i]) + w[2] * (Zp[i] + Zm[i]);
       for (int i : {0, nx - 1}) {
         const int ip = i + 1 == nx ? 0 : i + 1, im = i == 0 ? nx - 1 : i - 1;
-        R[i] = centre * C[i] + w[0] * (C[ip] + C[im]) + w[1] * (Yp[i] + Ym[i]) + w[2] * (Zp[i] + Zm[i]) +
-               dt * G[i];
+        R[i] = centre * C[i] + w[0] * (C[ip] + C[im]) + w[1] * (Yp[i] + Ym[i]) + w[2] * (Zp[i] + Zm[i]);
+      }
+      if (g) {
+        const double* G = (*g)[d].data() + r.row;
+        for (int i = 0; i < nx; ++i) R[i] += dt * G[i];
       }
       if (N) {
         const double* Nn = (*N)[d].data() + r.row;
@@ -176,6 +185,11 @@ void NavierStokesFft::solve_step(const VectorField& u, const VectorField& g, con
       }
     }
   });
+}
+
+void NavierStokesFft::finish_step(double dt, VectorField& u_next) {
+  const Grid& gr = grid();
+  const double a = 0.5 * dt * params_.viscosity / params_.density;
   fft_.forward(rhs_, spectral_);
   const double inv_n = 1.0 / double(gr.size());
   project_spectral([&](double lambda) { return inv_n / (1.0 - a * lambda); });

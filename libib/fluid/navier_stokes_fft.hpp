@@ -62,6 +62,14 @@ class NavierStokesFft {
   void advance(const VectorField& u, const VectorField& g, const VectorField& N_prev,
                VectorField& N, double dt, VectorField& u_next);
 
+  // advance() in two halves, for a caller that adds its forcing straight into the
+  // right-hand side (the IB step spreads dt S F / rho into it: no force field to zero and
+  // read back). begin_step returns rhs = (I + a L) u (- dt (3/2 N(u) - 1/2 N_prev), N = N(u),
+  // when N is given; N_prev as in advance); the caller adds dt g into it; finish_step then
+  // sets u_next = P (I - a L)^{-1} rhs, with the same dt.
+  VectorField& begin_step(const VectorField& u, const VectorField* N_prev, VectorField* N, double dt);
+  void finish_step(double dt, VectorField& u_next);
+
   // u <- u + P (I - a L)^{-1} dt g: the response of advance() to a further force g added
   // to its right-hand side (advance is linear in g), e.g. a direct-forcing correction
   // computed from advance's result. Same a = dt mu / (2 rho) as advance.
@@ -85,10 +93,10 @@ class NavierStokesFft {
   template <class Factor>
   void project_spectral(Factor factor);
 
-  // rhs_ = (I + a L) u + dt g (- dt (3/2 N(u) - 1/2 N_prev), N = N(u), when N is given),
-  // then u_next = P (I - a L)^{-1} rhs_.
-  void solve_step(const VectorField& u, const VectorField& g, const VectorField* N_prev,
-                  VectorField* N, double dt, VectorField& u_next);
+  // rhs_ = (I + a L) u (+ dt g when g is given) (- dt (3/2 N(u) - 1/2 N_prev), N = N(u),
+  // when N is given).
+  void build_rhs(const VectorField& u, const VectorField* g, const VectorField* N_prev, VectorField* N,
+                 double dt);
 
   FluidParams params_;
   ThreadPool& pool_;

@@ -187,27 +187,27 @@ struct IbIntegrator::Impl {
     for (const ForceModel* model : forces) model->add_forces(X, t, F);
   }
 
-  // f = S F / rho over moving and fixed points, + body force / rho.
-  void spread_force(const DeltaWeights& w_move, double t, const VectorField& u) {
+  // target += scale S F over moving and fixed points, + scale body force: scale = 1/rho gives
+  // the acceleration field, dt/rho the step's forcing term added straight into the fluid's
+  // right-hand side.
+  void spread_force(VectorField& target, double scale, const DeltaWeights& w_move, double t, const VectorField& u) {
     {
       PhaseTimer timer(times.spread);
-      f.fill(0.0);
-      const double inv_rho = 1.0 / params.density;
       if (all_move()) {
-        F_gather = F * inv_rho;
-        spread(w_move, F_gather, grid, pool, f, spread_scratch);
+        F_gather = F * scale;
+        spread(w_move, F_gather, grid, pool, target, spread_scratch);
       } else {
         gather(F, moving, F_gather);
-        F_gather *= inv_rho;
-        spread(w_move, F_gather, grid, pool, f, spread_scratch);
+        F_gather *= scale;
+        spread(w_move, F_gather, grid, pool, target, spread_scratch);
         if (!holds_fixed()) {  // held points' model forces go to the ground (IbParams)
           gather(F, fixed, F_gather);
-          F_gather *= inv_rho;
-          spread(w_fixed, F_gather, grid, pool, f, spread_scratch);
+          F_gather *= scale;
+          spread(w_fixed, F_gather, grid, pool, target, spread_scratch);
         }
       }
     }
-    if (body_force) body_force(t, u, 1.0 / params.density, f);
+    if (body_force) body_force(t, u, scale, target);
   }
 };
 
@@ -236,14 +236,15 @@ void IbIntegrator::step(IbState& s, double dt) {
   }
   m.move(s.X, 0.5 * dt, m.U, m.X_half);
 
-  // F^{n+1/2} = F(X^{n+1/2}, t^{n+1/2});  f^{n+1/2} / rho = S(X^{n+1/2}) F / rho (+ body force)
+  // F^{n+1/2} = F(X^{n+1/2}, t^{n+1/2});  g = S(X^{n+1/2}) F / rho (+ body force / rho)
+  //   - (3/2 N(u^n) - 1/2 N(u^{n-1}));  u^{n+1} = P (I - aL)^{-1} [(I + aL) u^n + dt g],
+  // with dt S F / rho spread straight into the fluid's right-hand side (no force field)
   m.total_force(m.X_half, t_half);
   m.moving_weights(m.X_half, m.w_moving);
-  m.spread_force(m.w_moving, t_half, s.u);
-
-  // g = f / rho - (3/2 N(u^n) - 1/2 N(u^{n-1}));  u^{n+1} = P (I - aL)^{-1} [(I + aL) u^n + dt g]
-  if (m.params.convection) m.fluid.advance(s.u, m.f, s.convection_prev, m.N, dt, m.u_next);
-  else m.fluid.advance(s.u, m.f, dt, m.u_next);
+  VectorField& rhs = m.params.convection ? m.fluid.begin_step(s.u, &s.convection_prev, &m.N, dt)
+                                         : m.fluid.begin_step(s.u, nullptr, nullptr, dt);
+  m.spread_force(rhs, dt / m.params.density, m.w_moving, t_half, s.u);
+  m.fluid.finish_step(dt, m.u_next);
   if (m.holds_fixed()) m.hold_fixed_points(dt);
 
   // X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1}) / 2, the mean interpolated from both
@@ -274,7 +275,8 @@ ScalarField IbIntegrator::pressure(const IbState& s) {
   m.ensure_fixed_weights(s.X);
   m.total_force(s.X, s.t);
   m.moving_weights(s.X, m.w_moving);
-  m.spread_force(m.w_moving, s.t, s.u);
+  m.f.fill(0.0);
+  m.spread_force(m.f, 1.0 / m.params.density, m.w_moving, s.t, s.u);
   if (m.holds_fixed()) {  // the fixed points' last no-slip forces
     m.F_gather = m.F_fixed / m.params.density;
     spread(m.w_fixed, m.F_gather, m.grid, m.pool, m.f, m.spread_scratch);

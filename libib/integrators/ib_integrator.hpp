@@ -89,9 +89,9 @@ struct IbState {
 IbState make_state(const Grid& grid, Eigen::Matrix3Xd X);
 
 // Adds scale times an Eulerian force density [N/m^3] at time t (e.g. a flow-forcing zone)
-// to f, given the current velocity u (the integrator passes scale = 1/rho and adds straight
-// into its acceleration field). Called once per step at t^{n+1/2} (with u = u^n) and by
-// pressure().
+// to f, given the current velocity u. Called once per step at t^{n+1/2} (with u = u^n), with
+// scale = dt/rho and f the fluid's right-hand side, and by pressure(), with scale = 1/rho and
+// f the acceleration field.
 using BodyForce = std::function<void(double t, const VectorField& u, double scale, VectorField& f)>;
 
 // Wall-clock seconds spent in each phase, summed over steps.

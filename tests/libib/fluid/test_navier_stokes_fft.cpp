@@ -171,5 +171,27 @@ TEST(NavierStokesFft, FusedConvectionStepEqualsConvectionThenAdvance) {
   }
 }
 
+// begin_step + (the caller adds dt g into the right-hand side) + finish_step is advance().
+TEST(NavierStokesFft, SplitStepEqualsAdvance) {
+  ThreadPool pool(2);
+  NavierStokesFft ns(grid, {1000.0, 1e-3, true}, pool, FftPlanning::estimate);
+  VectorField u = random_field(grid, 17), g = random_field(grid, 18), N_prev = random_field(grid, 19);
+  ns.project(u);
+  const double dt = 1e-3;
+  VectorField N_ref, next_ref, N, next;
+  ns.advance(u, g, N_prev, N_ref, dt, next_ref);
+  VectorField& rhs = ns.begin_step(u, &N_prev, &N, dt);
+  for (int d = 0; d < 3; ++d)
+    for (Index c = 0; c < grid.size(); ++c) rhs[d][c] += dt * g[d][c];
+  ns.finish_step(dt, next);
+  double scale = 0.0;
+  for (int d = 0; d < 3; ++d) scale = std::max(scale, max_abs(next_ref[d]));
+  const double err = max_diff(next, next_ref) / scale;
+  fmt::print("split step: max |u - u_advance| / max |u_advance| = {:.1e}, max |N - N_advance| = {:.1e}\n", err,
+             max_diff(N, N_ref));
+  EXPECT_EQ(max_diff(N, N_ref), 0.0);
+  EXPECT_LT(err, 1e-14);
+}
+
 }  // namespace
 }  // namespace ib
