@@ -143,14 +143,26 @@ TEST(NavierStokesFft, SkewSymmetricConvectionIsEnergyNeutral) {
   EXPECT_EQ(m, 0.0);
 }
 
+// One step's inputs for comparing ways of taking it: a projected random u, a force g, an
+// earlier convective term N_prev.
+class StepInputs : public ::testing::Test {
+ protected:
+  void SetUp() override { ns.project(u); }
+  ThreadPool pool{2};
+  NavierStokesFft ns{grid, {1000.0, 1e-3, true}, pool, FftPlanning::estimate};
+  VectorField u = random_field(grid, 7), g = random_field(grid, 8), N_prev = random_field(grid, 9);
+  const double dt = 1e-3;
+};
+
+double relative_max_diff(const VectorField& a, const VectorField& ref) {
+  double scale = 0.0;
+  for (int d = 0; d < 3; ++d) scale = std::max(scale, max_abs(ref[d]));
+  return max_diff(a, ref) / scale;
+}
+
 // The fused step (AB2 convection folded into the right-hand side, N computed on the way)
 // must equal the unfused sequence: N = N(u), g' = g - 3/2 N + 1/2 N_prev, advance(u, g').
-TEST(NavierStokesFft, FusedConvectionStepEqualsConvectionThenAdvance) {
-  ThreadPool pool(2);
-  NavierStokesFft ns(grid, {1000.0, 1e-3, true}, pool, FftPlanning::estimate);
-  VectorField u = random_field(grid, 7), g = random_field(grid, 8), N_prev = random_field(grid, 9);
-  ns.project(u);
-  const double dt = 1e-3;
+TEST_F(StepInputs, FusedConvectionStepEqualsConvectionThenAdvance) {
   for (bool first : {false, true}) {
     const VectorField none;
     const VectorField& prev = first ? none : N_prev;
@@ -161,9 +173,7 @@ TEST(NavierStokesFft, FusedConvectionStepEqualsConvectionThenAdvance) {
       for (Index c = 0; c < grid.size(); ++c) g_ref[d][c] = g[d][c] - (1.5 * N_ref[d][c] - 0.5 * Nm[d][c]);
     ns.advance(u, g_ref, dt, next_ref);
     ns.advance(u, g, prev, N, dt, next);
-    double scale = 0.0;
-    for (int d = 0; d < 3; ++d) scale = std::max(scale, max_abs(next_ref[d]));
-    const double e_next = max_diff(next, next_ref) / scale, e_N = max_diff(N, N_ref);
+    const double e_next = relative_max_diff(next, next_ref), e_N = max_diff(N, N_ref);
     fmt::print("fused AB2 step ({} step): max |u - u_ref| / max |u_ref| = {:.1e}, max |N - N_ref| = {:.1e}\n",
                first ? "first" : "later", e_next, e_N);
     EXPECT_EQ(e_N, 0.0);  // the same arithmetic, row by row
@@ -172,21 +182,14 @@ TEST(NavierStokesFft, FusedConvectionStepEqualsConvectionThenAdvance) {
 }
 
 // begin_step + (the caller adds dt g into the right-hand side) + finish_step is advance().
-TEST(NavierStokesFft, SplitStepEqualsAdvance) {
-  ThreadPool pool(2);
-  NavierStokesFft ns(grid, {1000.0, 1e-3, true}, pool, FftPlanning::estimate);
-  VectorField u = random_field(grid, 17), g = random_field(grid, 18), N_prev = random_field(grid, 19);
-  ns.project(u);
-  const double dt = 1e-3;
+TEST_F(StepInputs, SplitStepEqualsAdvance) {
   VectorField N_ref, next_ref, N, next;
   ns.advance(u, g, N_prev, N_ref, dt, next_ref);
   VectorField& rhs = ns.begin_step(u, &N_prev, &N, dt);
   for (int d = 0; d < 3; ++d)
     for (Index c = 0; c < grid.size(); ++c) rhs[d][c] += dt * g[d][c];
   ns.finish_step(dt, next);
-  double scale = 0.0;
-  for (int d = 0; d < 3; ++d) scale = std::max(scale, max_abs(next_ref[d]));
-  const double err = max_diff(next, next_ref) / scale;
+  const double err = relative_max_diff(next, next_ref);
   fmt::print("split step: max |u - u_advance| / max |u_advance| = {:.1e}, max |N - N_advance| = {:.1e}\n", err,
              max_diff(N, N_ref));
   EXPECT_EQ(max_diff(N, N_ref), 0.0);
