@@ -47,6 +47,22 @@ std::optional<T> leading(const std::string& line) {
   return v;
 }
 
+// The comma-separated numbers of a probes.csv row; nullopt unless there are exactly n.
+std::optional<std::vector<double>> parse_row(const std::string& line, std::size_t n) {
+  std::vector<double> v;
+  const char* p = line.data();
+  const char* end = p + line.size();
+  while (p < end) {
+    double x = 0.0;
+    const auto [q, ec] = std::from_chars(p, end, x);
+    if (ec != std::errc() || (q != end && *q != ',')) return std::nullopt;
+    v.push_back(x);
+    p = q == end ? q : q + 1;
+  }
+  if (v.size() != n) return std::nullopt;
+  return v;
+}
+
 std::int64_t step_of_file(const fs::path& p) {
   const auto stem = p.stem().string();  // frame_000000123
   const auto us = stem.rfind('_');
@@ -74,7 +90,10 @@ ResultsFolder::ResultsFolder(fs::path dir, std::vector<std::string> probe_column
         if (step_of_file(e.path()) > last) fs::remove(e.path());
     trim_file(probes_file, 1, [&](const std::string& l) {
       const auto t = leading<double>(l);
-      return t && *t <= resume_time;
+      const bool keep = t && *t <= resume_time;
+      if (keep)
+        if (auto row = parse_row(l, num_probe_columns_ + 1)) kept_probe_rows_.push_back(std::move(*row));
+      return keep;
     });
     trim_file(log_file, 1, [&](const std::string& l) {
       const auto s = leading<std::int64_t>(l);

@@ -40,6 +40,11 @@ class ResultsFolder {
   ResultsFolder(std::filesystem::path dir, std::vector<std::string> probe_columns,
                 std::optional<std::int64_t> resume_step = std::nullopt, double resume_time = 0.0);
 
+  // With resume_step: the rows of probes.csv kept from the earlier run, each [time, values...]
+  // in the order of probe_columns (a row that does not parse is skipped); else empty. What a
+  // probe that keeps a history (the orifice area's opening times) restores on --resume.
+  const std::vector<std::vector<double>>& kept_probe_rows() const { return kept_probe_rows_; }
+
   const std::filesystem::path& dir() const { return dir_; }
   std::filesystem::path checkpoint_path() const { return dir_ / "checkpoint.bin"; }
   std::filesystem::path snapshot_path(std::int64_t step) const;
@@ -53,6 +58,7 @@ class ResultsFolder {
  private:
   std::filesystem::path dir_;
   std::size_t num_probe_columns_ = 0;
+  std::vector<std::vector<double>> kept_probe_rows_;
   std::ofstream probes_;
   std::ofstream log_;
 };

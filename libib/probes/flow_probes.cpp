@@ -83,6 +83,24 @@ void FlowProbes::append(double t, const ScalarField* pressure, const VectorField
     }
 }
 
+void FlowProbes::restore_series(const std::vector<std::string>& columns,
+                                const std::vector<std::vector<double>>& rows) {
+  times_.clear();
+  std::vector<std::pair<Probe*, std::size_t>> restored;  // each orifice probe and its row index
+  for (auto& p : probes_) {
+    if (p.spec.type != FlowProbeType::orifice_area) continue;
+    p.series.clear();
+    const auto c = std::find(columns.begin(), columns.end(), p.spec.name);
+    restored.emplace_back(&p, std::size_t(c - columns.begin()) + 1);  // after the time
+  }
+  if (std::any_of(restored.begin(), restored.end(), [&](const auto& r) { return r.second > columns.size(); }))
+    return;  // not this scene's folder: keep the series empty
+  for (const auto& r : rows) {
+    times_.push_back(r.at(0));
+    for (auto& [p, j] : restored) p->series.push_back(r.at(j));
+  }
+}
+
 std::vector<std::pair<std::string, ValveTimes>> FlowProbes::valve_times() const {
   std::vector<std::pair<std::string, ValveTimes>> out;
   for (const auto& p : probes_)

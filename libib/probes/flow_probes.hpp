@@ -37,6 +37,11 @@ class FlowProbes {
   // !needs_pressure().
   void append(double t, const ScalarField* p, const VectorField& u, const Eigen::Matrix3Xd& X,
               std::vector<double>& row);
+  // On --resume, before the first append: takes the orifice-area series back from the rows an
+  // earlier run wrote (ResultsFolder::kept_probe_rows: [time, values...] in the order of
+  // `columns`, the results folder's probe columns), so that valve_times() covers the whole
+  // run. Rows without this object's columns leave the series empty.
+  void restore_series(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows);
   // Opening and closing times of each orifice_area probe's series so far.
   std::vector<std::pair<std::string, ValveTimes>> valve_times() const;
 

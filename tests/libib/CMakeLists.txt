@@ -65,6 +65,6 @@ ib_add_test(NAME test_direct_forcing SOURCES integrators/test_direct_forcing.cpp
 # ---- flow driving and probes (ib::flow; issue 7) ----
 ib_add_test(NAME test_flow_forcing SOURCES flow/test_flow_forcing.cpp LIBS ib::flow)
 ib_add_test(NAME test_flow_waveform SOURCES flow/test_flow_waveform.cpp LIBS ib::flow)
-ib_add_test(NAME test_valve_probes SOURCES flow/test_valve_probes.cpp LIBS ib::flow)
+ib_add_test(NAME test_valve_probes SOURCES flow/test_valve_probes.cpp LIBS ib::flow ib_test_quad_net)
 ib_add_test(NAME test_flow_scene SOURCES flow/test_flow_scene.cpp LIBS ib::run)
 # end flow

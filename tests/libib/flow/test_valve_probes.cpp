@@ -1,10 +1,12 @@
 // The valve probes (probes/orifice_area.hpp, probes/valve_events.hpp): the orifice area of
 // known configurations and opening/closing times of a synthetic series.
 
+#include "probes/flow_probes.hpp"
 #include "probes/orifice_area.hpp"
 #include "probes/valve_events.hpp"
 
 #include "element/quad_reconstruction.hpp"
+#include "quad_net.hpp"
 
 #include <gtest/gtest.h>
 
@@ -111,6 +113,35 @@ TEST(ValveTimes, FindsOpeningAndClosingCrossings) {
   const auto vb = valve_times(tb, b);
   ASSERT_FALSE(vb.closing.empty());
   EXPECT_LT(vb.closing.front(), vb.opening.front());
+}
+
+// On --resume the orifice series comes back from the kept probes.csv rows, so the opening
+// times cover the whole run; a folder without the probe's column restores nothing.
+TEST(FlowProbes, RestoredSeriesGivesTheWholeRunsTimes) {
+  const auto plate = test::build_quad_net(test::square_grid(0.01, 0.01, 2, 2), 1e6, 1e-4, {"leaflet"});
+  FlowSpec flow;
+  flow.tube = tube;
+  FlowProbeSpec spec;
+  spec.name = "orifice_area";
+  spec.type = FlowProbeType::orifice_area;
+  spec.regions = {"leaflet"};
+  const Grid grid({0.08, 0.08, 0.16}, {8, 8, 16});
+  FlowProbes probes(grid, flow, {spec}, {{&plate.net, 0}}, plate.net.points);
+  std::vector<double> t, a;
+  std::vector<std::vector<double>> rows;
+  for (int i = 0; i <= 100; ++i) {
+    t.push_back(i * 0.01);
+    a.push_back(2.0e-3 + 1.0e-4 * std::max(0.0, std::sin(2.0 * std::numbers::pi * t.back())));
+    rows.push_back({t.back(), -1.0, a.back()});  // time, another probe's column, the area
+  }
+  probes.restore_series({"p_in", "orifice_area"}, rows);
+  const auto restored = probes.valve_times().at(0).second, whole = valve_times(t, a);
+  std::printf("  restored: opening %.4f s, closing %.4f s (whole series: %.4f, %.4f)\n", restored.opening.at(0),
+              restored.closing.at(0), whole.opening.at(0), whole.closing.at(0));
+  EXPECT_EQ(restored.opening, whole.opening);
+  EXPECT_EQ(restored.closing, whole.closing);
+  probes.restore_series({"p_in", "other"}, rows);
+  EXPECT_TRUE(probes.valve_times().at(0).second.opening.empty());
 }
 
 }  // namespace

@@ -45,6 +45,10 @@ TEST(ResultsFolder, ResumeGivesTheSameFolderAsOneRun) {
   }
   {
     ib::ResultsFolder resumed(base / "two", {"p_in", "p_out"}, 5, 5 * 1e-3);
+    // the rows up to the resume time come back parsed: what a probe with a history restores
+    const auto& kept = resumed.kept_probe_rows();
+    ASSERT_EQ(kept.size(), 6u);
+    EXPECT_EQ(kept[3], (std::vector<double>{3 * 1e-3, 1.5, -3.0}));
     EXPECT_FALSE(fs::exists(base / "two" / "frames" / fg::frame_file_name(6)));
     EXPECT_TRUE(fs::exists(base / "two" / "frames" / fg::frame_file_name(5)));
     write_steps(resumed, 6, 10);
