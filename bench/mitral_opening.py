@@ -69,6 +69,19 @@ def free_edge_points(net: dict) -> tuple[np.ndarray, np.ndarray]:
     return free_edge, point_region
 
 
+def chord_tensions(net: dict, x: np.ndarray) -> list[float]:
+    """Tension [N] of each chord's first segment (its free end at the papillary point), in the
+    network's chord order (mitral_valve.geo: anterior chords first, then posterior)."""
+    segments = np.array(net["segments"])
+    return [k * (np.linalg.norm(x[int(i)] - x[int(j)]) - rest)
+            for i, j, k, rest in (segments[ch["segments"][0]] for ch in net.get("chords", []))]
+
+
+def centre_point(free_edge: np.ndarray, x0: np.ndarray) -> int:
+    """The free-edge point nearest the plane x = 0 of the network's frame."""
+    return int(free_edge[np.argmin(np.abs(x0[free_edge, 0]))])
+
+
 def open_area(x: np.ndarray, elements: np.ndarray, a: float, b: float, step: float = 2.5e-4) -> float:
     """Area [m^2] of the D (straight side y = y_s, half-ellipse x = a cos t, y = y_s + b sin t,
     y_s = -4 b / (3 pi), the network's frame) that no leaflet element covers, projected along
@@ -121,9 +134,6 @@ def main() -> int:
     free_edge, point_region = free_edge_points(net)
 
 
-    segments = np.array(net["segments"])
-    chord_first = [segments[ch["segments"][0]] for ch in net.get("chords", [])]
-
     probes, area0 = {}, None
     path = os.path.join(a.run, "probes.csv")
     if os.path.exists(path):  # a static run has no probe rows
@@ -151,15 +161,15 @@ def main() -> int:
             fe = free_edge[point_region[free_edge] == r]
             d = (x[fe] - x0[fe]) * 1e3
             m = region == r
-            c = fe[np.argmin(np.abs(x0[fe, 0]))]  # the free edge's centre point (x = 0)
+            c = centre_point(fe, x0)
             line.append(f"{name}: free edge dy {d[:, 1].mean():5.2f} dz {d[:, 2].mean():5.2f} mm, "
                         f"centre y {x[c, 1] * 1e3:5.1f} z {x[c, 2] * 1e3:4.1f} mm, "
                         f"circ. strain {circ[m].mean():.3f} (p90 {np.percentile(circ[m], 90):.3f}), "
                         f"radial {radial[m].mean():.3f} (p90 {np.percentile(radial[m], 90):.3f})")
         if a.d_shape:
             line.append(f"open area of the D {open_area(x, elements, *a.d_shape) * 1e6:5.1f} mm2")
-        if chord_first:
-            tension = [k * (np.linalg.norm(x[int(i)] - x[int(j)]) - rest) for i, j, k, rest in chord_first]
+        if net.get("chords"):
+            tension = chord_tensions(net, x)
             line.append("chord tension [N] " + " ".join(f"{v:.3f}" for v in tension))
         print(" | ".join(line))
     return 0

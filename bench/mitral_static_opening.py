@@ -11,7 +11,7 @@ markdown table per variant and pressure: the free edges' centre points (network 
 D's straight side at y = -8.1 mm, its arc's apex at y = 10.9 mm), the open area of the D
 projected along the axis (closed: the gap between the free edges, ~95 mm^2; the whole D:
 pi a b / 2 = 388 mm^2), the posterior leaflet's circumferential strain, the posterior chords'
-tension, iterations and wall time. docs/validation.md, "Why the flow-4 mitral valve does not
+tension, the solve's status and wall time. docs/validation.md, "Why the flow-4 mitral valve does not
 open", holds a run.
 
     bench/mitral_static_opening.py [--tools build/tools] [--work /tmp/mso] [--pressures 500 2000]
@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mitral_opening import fibre_strains, free_edge_points, open_area
+from mitral_opening import centre_point, chord_tensions, fibre_strains, free_edge_points, open_area
 from study_tools import read_frame, run
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -85,16 +85,13 @@ def measure(net_path: Path, out: Path, shift: np.ndarray) -> dict:
     row = {"area": open_area(x, elements, *D_SHAPE) * 1e6}
     for r, name in enumerate(names):
         e = fe[point_region[fe] == r]
-        c = e[np.argmin(np.abs(x0[e, 0]))]
+        c = centre_point(e, x0)
         row[name] = (x0[c, 1] * 1e3, x[c, 1] * 1e3, x[c, 2] * 1e3)
     post = region == names.index("posterior")
     circ, _ = fibre_strains(x0, x, elements)
     row["circ"] = circ[post].mean()
-    segments = np.array(net["segments"])
-    half = len(net["chords"]) // 2  # mitral_valve.geo: anterior chords first, then posterior
-    tension = [k * (np.linalg.norm(x[int(i)] - x[int(j)]) - rest)
-               for i, j, k, rest in (segments[ch["segments"][0]] for ch in net["chords"][half:])]
-    row["chords"] = max(0.0, max(tension))
+    tension = chord_tensions(net, x)
+    row["chords"] = max(0.0, max(tension[len(tension) // 2:]))  # the posterior half
     return row
 
 

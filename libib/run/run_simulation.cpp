@@ -283,9 +283,10 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
     settle.X_ref = state.X;
     settle.have_ref = !resume_step || *resume_step % scene.time.output_stride == 0;
   }
-  ResultsFolder folder(opt.output_dir, probe_columns(scene), resume_step, state.t);
+  const auto columns = probe_columns(scene);
+  ResultsFolder folder(opt.output_dir, columns, resume_step, state.t);
   // The opening times at the end cover the whole run, not only its resumed part.
-  if (resume_step && flow_probes) flow_probes->restore_series(probe_columns(scene), folder.kept_probe_rows());
+  if (resume_step && flow_probes) flow_probes->restore_series(columns, folder.kept_probe_rows());
   Outputs outputs(scene, folder, integ, flow_probes ? &*flow_probes : nullptr);
   // Loads and flow driving do work on the system: its energy may then grow legitimately.
   BlowupGuard guard(scene.guard, !scene.loads.empty() || scene.flow.has_value(), initial_energy);
