@@ -63,4 +63,21 @@ TEST(ResultsFolder, ResumeGivesTheSameFolderAsOneRun) {
   EXPECT_NE(probes.find("\n0.0030000000000000001,1.5,-3\n"), std::string::npos);
 }
 
+// A probes.csv row that does not parse (hand-edited, or cut off by a crash) is not handed to
+// the probes on resume; the rows around it are.
+TEST(ResultsFolder, ResumeSkipsProbeRowsThatDoNotParse) {
+  const auto base = fs::path(IB_BINARY_DIR) / "test_results_folder_bad_rows";
+  fs::remove_all(base);
+  {
+    ib::ResultsFolder first(base, {"p_in", "p_out"});
+    write_steps(first, 0, 2);
+  }
+  // a garbled number and a row one value short, both before the resume time
+  std::ofstream(base / "probes.csv", std::ios::app) << "0.001x,1,2\n0.0015,1\n";
+  const ib::ResultsFolder resumed(base, {"p_in", "p_out"}, 2, 1.0);
+  const auto& kept = resumed.kept_probe_rows();
+  ASSERT_EQ(kept.size(), 3u);
+  EXPECT_EQ(kept[2], (std::vector<double>{2 * 1e-3, 1.0, -2.0}));
+}
+
 }  // namespace
