@@ -27,8 +27,9 @@ target_include_directories(bench_forces PRIVATE
 target_link_libraries(bench_forces PRIVATE ib::statics benchmark::benchmark ib_warnings)
 
 # Whole-case benchmarks (issue 9): bench/cases.py runs ibsolve (and gmsh + fibregen) on
-# Taylor-Green, the Laplace sphere and the clamped membrane (and fibregen's and ibpost's stages,
-# each on and off, on the mitral valve) and writes docs/benchmarks-cases.md.
+# Taylor-Green, the Laplace sphere, the clamped membrane and the mitral valve (static over mesh
+# sizes, flow 4 over grids; and fibregen's and ibpost's stages, each on and off, on the mitral
+# valve) and writes docs/benchmarks-cases.md.
 # CI runs only its --smoke variant (tiny grids, < 60 s): the script runs end to end and the
 # errors fall under refinement where they must. It writes into its own folder of the build.
 find_program(IB_BENCH_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

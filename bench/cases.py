@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Whole-case benchmarks of issue 9: run time against error, through the real tools.
 
-Runs ibsolve (and gmsh + fibregen for the sphere) on three cases with a known answer and
-writes a markdown report with tables and log-log plots of error against wall time:
+Runs ibsolve (and gmsh + fibregen for the sphere and the valves) on three cases with a known
+answer and two without (the mitral valve, static and dynamic: against its finest resolution),
+and writes a markdown report with tables and log-log plots of error against wall time:
 
   1. Taylor-Green vortex (fluid only; exact solution u0 exp(-nu (kx^2 + ky^2) t)): the grid
      error from the velocity snapshot, and the error of the kernel-interpolated velocity at
@@ -13,6 +14,11 @@ writes a markdown report with tables and log-log plots of error against wall tim
   3. Clamped circular membrane at 16 kPa, modes "static" and "static-ib", against the
      axisymmetric large-deformation ODE of tests/libib/statics/membrane_reference.cpp
      (re-implemented here); the polar fibre net of the tests is written by this script.
+  4. The static mitral valve (examples/mitral/scene_static.json, structure only) at several
+     mesh sizes, against the finest (bench/case_static_mitral.py).
+  5. The dynamic mitral valve at flow 4 (examples/mitral/scene_flow4.json): the pressure drop
+     on several grids, against the finest, and one whole cycle at the paper's resolution
+     (bench/case_dynamic_mitral.py; ~1 h of one core).
 
 Extras: threads 1 vs 2, peak memory per grid cell and per fibre point, and skipping measured
 on and off (convection, snapshots, pressure probes); fibregen's and ibpost's optional stages,
@@ -22,6 +28,8 @@ each on and off, on the mitral valve (examples/mitral).
     bench/cases.py --smoke --out DIR    tiny grids, few steps (< 60 s); checks, writes into DIR
     bench/cases.py --only stages        only the fibregen/ibpost stages: replaces that section
                                         of docs/benchmarks-cases.md, the rest stays as it is
+    bench/cases.py --only static-mitral only case 4 (~10 min), likewise
+    bench/cases.py --only dynamic-mitral only case 5 (~1 h), likewise
 
 Every ibsolve run uses one thread (except the threads comparison), FFTW "measure" plans from
 a wisdom file in the work folder (warmed once per grid before any timed run), and -q.
@@ -40,6 +48,9 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+import case_dynamic_mitral
+import case_static_mitral
 
 ROOT = Path(__file__).resolve().parent.parent
 KERNELS = ["ib4", "ib6", "bspline4", "ib3"]
@@ -1106,6 +1117,11 @@ def write_report(args, machine, results, md_path, fig_dir):
         w("Mode `static` against mode `static-ib` on the same membrane (section 3) is the \"no fluid in static mode\" "
           "skip.\n")
 
+    if results.get("static_mitral"):
+        L.extend(case_static_mitral.lines(*results["static_mitral"], fig_dir, rel, plot_front, fmt_g))
+    if results.get("dynamic_mitral"):
+        L.extend(case_dynamic_mitral.lines(*results["dynamic_mitral"], fig_dir, rel, plot_front, fmt_g))
+
     if results.get("stages"):
         L.extend(stages_lines(results["stages"]))
 
@@ -1188,8 +1204,8 @@ def main():
     ap.add_argument("--work", help="work folder for the runs (default: a temporary one, removed unless --keep)")
     ap.add_argument("--keep", action="store_true", help="keep the work folder")
     ap.add_argument("--no-extras", action="store_true", help="skip threads, memory and skipping (the three cases only)")
-    ap.add_argument("--only", choices=["stages"],
-                    help="run only this extras section and replace it in the existing report (the rest stays)")
+    ap.add_argument("--only", choices=["stages", "static-mitral", "dynamic-mitral"],
+                    help="run only this section and replace it in the existing report (the rest stays)")
     args = ap.parse_args()
     if args.smoke and not args.out:
         ap.error("--smoke needs --out DIR (the smoke report never goes into docs/)")
@@ -1221,6 +1237,20 @@ def main():
             for m in msgs:
                 print("FAILED: " + m)
             return 1 if msgs else 0
+        valve_cases = {"static-mitral": case_static_mitral, "dynamic-mitral": case_dynamic_mitral}
+        if args.only in valve_cases:
+            case = valve_cases[args.only]
+            print(args.only.replace("-", " "), flush=True)
+            out_case = case.run_case(R, args.smoke)
+            when = f"{machine['date']}, commit {machine['commit']}, `{machine['command']}`, load average at the start " \
+                   f"{machine['load average (1, 5, 15 min) at start']}, at the end %.2f, %.2f, %.2f" % os.getloadavg()
+            splice_section(md_path, case.HEADING, case.lines(*out_case, fig_dir, os.path.relpath(fig_dir, md_path.parent),
+                                                             plot_front, fmt_g, when))
+            print(f"wrote the {args.only} section into {md_path} ({time.time() - t0:.0f} s)")
+            msgs = case.check(out_case[0]) if args.smoke else []
+            for m in msgs:
+                print("FAILED: " + m)
+            return 1 if msgs else 0
         print("Taylor-Green", flush=True)
         results["tg"] = case_taylor_green(R, args.smoke)
         print("Laplace sphere", flush=True)
@@ -1228,6 +1258,10 @@ def main():
         results["sphere"] = (sph_rows, sph_meta)
         print("clamped membrane", flush=True)
         results["membrane"] = case_membrane(R, args.smoke)
+        print("static mitral valve", flush=True)
+        results["static_mitral"] = case_static_mitral.run_case(R, args.smoke)
+        print("dynamic mitral valve", flush=True)
+        results["dynamic_mitral"] = case_dynamic_mitral.run_case(R, args.smoke)
         if not args.no_extras and not args.smoke:
             print("threads, memory, skipping", flush=True)
             results["extras"] = extras(R, sphere_one, results["tg"][0], sph_rows)
@@ -1240,7 +1274,9 @@ def main():
         write_report(args, machine, results, md_path, fig_dir)
         print(f"wrote {md_path} and {fig_dir}/cases_*.png ({time.time() - t0:.0f} s)")
         if args.smoke:
-            msgs = check_smoke(results) + (check_stages(results["stages"]) if "stages" in results else [])
+            msgs = check_smoke(results) + case_static_mitral.check(results["static_mitral"][0])
+            msgs += case_dynamic_mitral.check(results["dynamic_mitral"][0])
+            msgs += check_stages(results["stages"]) if "stages" in results else []
             for m in msgs:
                 print("FAILED: " + m)
             return 1 if msgs else 0
