@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <stdexcept>
 
 namespace ib {
 
@@ -39,6 +41,28 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
 
   ResultsFolder folder(opt.output_dir, {});
   folder.write_frame(fg::Frame{0.0, 0, setup.X});
+  // The pseudo-time steps of the ptc method, one row each as tried (docs/results-format.md),
+  // and on the console a line every few seconds: a fine mesh takes minutes and ~10^3 steps.
+  std::ofstream ptc_log;
+  auto last_line = std::chrono::steady_clock::now();
+  if (so.method == StaticMethod::ptc) {
+    ptc_log.open(folder.dir() / "ptc.csv", std::ios::trunc);
+    if (!ptc_log)
+      throw std::runtime_error(fmt::format("{}: cannot write", (folder.dir() / "ptc.csv").string()));
+    ptc_log << "attempt,accepted,dtau,residual,longest_move,move_limit,krylov_iterations,lu,outcome\n";
+    so.on_ptc_step = [&](const PtcStep& s) {
+      ptc_log << fmt::format("{},{},{:.6e},{:.6e},{:.6e},{:.6e},{},{},{}\n", s.attempt, s.accepted, s.dtau,
+                             s.residual, s.longest_move, s.move_limit, s.krylov_iterations, s.lu ? 1 : 0,
+                             to_string(s.outcome))
+              << std::flush;
+      const auto now = std::chrono::steady_clock::now();
+      if (!opt.quiet && now - last_line > std::chrono::seconds(5)) {
+        last_line = now;
+        spdlog::info("pseudo-transient step {} ({} tried): ||F|| = {:.3e} N, dtau = {:.3g}", s.accepted,
+                     s.attempt, s.residual, s.dtau);
+      }
+    };
+  }
   const StaticResult r = solve_static(setup.forces, setup.X, so);
   // Step 1 is the equilibrium (or the last converged state): ibpost's "last" frame.
   folder.write_frame(fg::Frame{r.load_factor * t_end, 1, r.X});

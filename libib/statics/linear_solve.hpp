@@ -39,6 +39,7 @@ class LinearSolve {
   bool solve(const Eigen::VectorXd& r, Eigen::VectorXd& dx, double tolerance = 1e-12);
 
   int krylov_iterations() const { return krylov_iterations_; }  // total, for benchmarks
+  bool solved_by_lu() const { return lu_ready_; }  // the last factorisation was the LU's
 
  private:
   bool factorize_lu(const Eigen::SparseMatrix<double>& K);

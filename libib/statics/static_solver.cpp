@@ -285,7 +285,8 @@ NewtonOutcome pretension_continuation(const ForceSum& forces, double t, Eigen::M
 
 // Pseudo-transient continuation at load t from X, updated in place (static_solver.hpp).
 NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3Xd& X, double tol,
-                               int max_iterations, LinearSolve& solver) {
+                               int max_iterations, LinearSolve& solver,
+                               const std::function<void(const PtcStep&)>& on_step) {
   constexpr double dtau_first = 1.0, reject_growth = 3.0, max_growth = 10.0, short_growth = 2.0;
   // eta_max: 0.1 took 1-3 BiCGSTAB iterations a step on the mitral valve (1e-2: ~5, exact
   // solves: ~10-20), for 239 steps (1e-2: 236, exact: 213; docs/benchmarks.md, "Static solver").
@@ -300,6 +301,21 @@ NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3X
   double dtau = dtau_first;
   int steps = 0;  // solves, accepted or not
   const double r_first = std::max(out.residual, std::numeric_limits<double>::min());
+  PtcStep trace;
+  trace.move_limit = delta;
+  // Reports the step just tried (to the caller's trace, where there is one).
+  auto report = [&](PtcOutcome outcome, double residual, double longest, int krylov_before) {
+    if (!on_step) return;
+    trace.attempt = steps;
+    trace.accepted = out.iterations;
+    trace.dtau = dtau;
+    trace.residual = residual;
+    trace.longest_move = longest;
+    trace.krylov_iterations = solver.krylov_iterations() - krylov_before;
+    trace.lu = solver.solved_by_lu();
+    trace.outcome = outcome;
+    on_step(trace);
+  };
   while (true) {
     if (!std::isfinite(out.residual)) return out;
     if (out.residual <= tol || out.residual <= roundoff_floor(K, X)) {
@@ -319,17 +335,21 @@ NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3X
     // forcing term eta = eta_max min(1, ||F|| / ||F_0||) (Kelley & Keyes 1998 allow inexact
     // PTC steps; eta proportional to ||F|| keeps the last, Newton, steps quadratic).
     const double eta = eta_max * std::min(1.0, out.residual / r_first);
+    const int krylov_before = solver.krylov_iterations();
     if (!(solver.factorize(std::move(A)) && solver.solve(as_vector(G), dx, eta))) {
+      report(PtcOutcome::solve_failed, out.residual, 0.0, krylov_before);
       dtau *= 0.1;
       continue;
     }
     const Eigen::Map<const Eigen::Matrix3Xd> DX(dx.data(), 3, X.cols());
     const double longest = DX.colwise().norm().maxCoeff();
     if (!std::isfinite(longest)) {
+      report(PtcOutcome::solve_failed, out.residual, 0.0, krylov_before);
       dtau *= 0.1;
       continue;
     }
     if (longest > delta) {  // too long a pseudo-time step: shorten it in proportion
+      report(PtcOutcome::too_long, out.residual, longest, krylov_before);
       dtau *= 0.5 * delta / longest;
       continue;
     }
@@ -337,6 +357,7 @@ NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3X
     Eigen::Matrix3Xd Gn = total_force(forces, Xn, t);
     const double rn = Gn.norm();
     if (!std::isfinite(rn) || rn > reject_growth * out.residual) {
+      report(PtcOutcome::residual_grew, out.residual, longest, krylov_before);
       dtau *= 0.25;
       continue;
     }
@@ -344,16 +365,27 @@ NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3X
     // (a mechanism moving under a nearly constant residual).
     const double ser = out.residual / std::max(rn, std::numeric_limits<double>::min());
     const double growth = std::max(ser, std::min(short_growth, 0.5 * delta / std::max(longest, 1e-300)));
-    dtau *= std::min(growth, max_growth);
     X = std::move(Xn);
     G = std::move(Gn);
     out.residual = rn;
     ++out.iterations;
+    report(PtcOutcome::accepted, rn, longest, krylov_before);
+    dtau *= std::min(growth, max_growth);
     tangent_matrix(forces, X, t, K);
   }
 }
 
 }  // namespace
+
+const char* to_string(PtcOutcome o) {
+  switch (o) {
+    case PtcOutcome::accepted: return "accepted";
+    case PtcOutcome::solve_failed: return "solve_failed";
+    case PtcOutcome::too_long: return "too_long";
+    case PtcOutcome::residual_grew: return "residual_grew";
+  }
+  return "?";
+}
 
 StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, const StaticOptions& o) {
   StaticResult res;
@@ -379,7 +411,7 @@ StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, co
     if (n0.converged) {
       Eigen::Matrix3Xd X = res.X;
       const NewtonOutcome p = pseudo_transient(forces, t_end, X, converged_below(forces, X, t_end, o, f_s),
-                                               o.max_ptc_iterations, solver);
+                                               o.max_ptc_iterations, solver, o.on_ptc_step);
       res.log.push_back({t_end, t_end, p.iterations, p.residual, p.converged, "pseudo-transient"});
       res.iterations += p.iterations;
       if (p.converged) {

@@ -49,12 +49,34 @@
 #include "forces/force_sum.hpp"
 #include "statics/linear_solve.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace ib {
 
 enum class StaticMethod { newton, ptc };  // load-stepped Newton, or pseudo-transient continuation
+
+// One pseudo-time step of the ptc method as tried: what happened to it, for a trace of the
+// solve (ibsolve writes them to ptc.csv). A rejected step is retried with a shorter dtau.
+enum class PtcOutcome {
+  accepted,
+  solve_failed,   // the linear solve failed or gave a non-finite step: dtau / 10
+  too_long,       // a point would move more than move_limit: dtau shortened in proportion
+  residual_grew,  // ||F|| would triple: dtau / 4
+};
+struct PtcStep {
+  int attempt = 0;            // steps tried so far, accepted or not (1, 2, ...)
+  int accepted = 0;           // steps accepted so far
+  double dtau = 0.0;          // the pseudo-time step tried [s]
+  double residual = 0.0;      // ||F||_2 after the step if accepted, else before it [N]
+  double longest_move = 0.0;  // the largest |dx| of a point in the step (0 if the solve failed) [m]
+  double move_limit = 0.0;    // the largest move allowed per step [m]
+  int krylov_iterations = 0;  // BiCGSTAB iterations of the step's solve
+  bool lu = false;            // the step was solved by the LU (not BiCGSTAB)
+  PtcOutcome outcome = PtcOutcome::accepted;
+};
+const char* to_string(PtcOutcome o);
 
 struct StaticOptions {
   StaticMethod method = StaticMethod::newton;
@@ -70,6 +92,7 @@ struct StaticOptions {
   LinearSolver linear_solver = LinearSolver::bicgstab_ldlt;
   bool dynamic_relaxation = true;  // fall back to it where Newton fails
   int max_relaxation_iterations = 20000;  // per fallback
+  std::function<void(const PtcStep&)> on_ptc_step;  // called for every ptc step tried (may be empty)
 };
 
 struct LoadStepLog {

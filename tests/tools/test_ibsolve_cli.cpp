@@ -17,6 +17,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -289,6 +291,46 @@ TEST_F(IbsolveCli, StaticModeBalancesThePressure) {
               deflection * 1e3, pressure.z(), reaction.z(), imbalance);
   EXPECT_GT(deflection, 1e-4);  // "along-normal" with normals +z bulges the membrane up
   EXPECT_LT(imbalance, 1e-6);
+}
+
+// Mode "static" with the ptc method writes its step trace, ptc.csv (docs/results-format.md):
+// one row per pseudo-time step tried, the accepted ones counted as run.json counts them, the
+// last at run.json's residual.
+TEST_F(IbsolveCli, StaticPtcWritesTheStepTrace) {
+  ib::test::QuadNet q = ib::test::build_quad_net(ib::test::square_grid(0.01, 0.01, 8, 8), 5.4e6, 1e-4);
+  ib::test::clamp_boundary(q, 1e4);
+  fg::write_network(dir / "membrane.json", q.net);
+  const json s = {{"mode", "static"},
+                  {"structures", json::array({{{"network", "membrane.json"}}})},
+                  {"static", {{"method", "ptc"}}},
+                  {"loads", json::array({{{"type", "pressure"}, {"region", "membrane"}, {"value", 16000.0},
+                                          {"ramp", 1.0}, {"side", "along-normal"}}})}};
+  ib::test::write_scene(dir, s);
+  const auto r = ibsolve(scene_arg() + " -q", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto results = dir / "scene.results";
+  const auto run = json::parse(slurp(results / "run.json"));
+  std::istringstream csv(slurp(results / "ptc.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "attempt,accepted,dtau,residual,longest_move,move_limit,krylov_iterations,lu,outcome");
+  int rows = 0, accepted = 0;
+  std::string last;
+  while (std::getline(csv, line)) {
+    ++rows;
+    accepted += line.ends_with(",accepted");
+    EXPECT_TRUE(line.starts_with(std::to_string(rows) + ",")) << line;
+    last = line;
+  }
+  std::printf("    ptc.csv: %d rows, %d accepted; last: %s\n", rows, accepted, last.c_str());
+  EXPECT_EQ(accepted, run["static"]["iterations"].get<int>());
+  std::vector<std::string> fields;
+  std::istringstream row(last);
+  for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+  ASSERT_EQ(fields.size(), 9u);
+  EXPECT_EQ(fields[8], "accepted");
+  const double residual = std::stod(fields[3]);  // written with 7 digits
+  EXPECT_NEAR(residual, run["static"]["residual"].get<double>(), 1e-6 * residual);
 }
 
 #endif  // !IB_SLOW_CASES

@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -97,6 +98,42 @@ TEST(StaticPtc, TensionOnlySpringsGiveAnEquilibriumWithoutCompression) {
   std::printf("tension-only: %d steps, %d of %zu segments slack, force imbalance %.2e\n", r.iterations, slack,
               f.q.net.segments.size(), imbalance(f, r.X));
   EXPECT_LT(imbalance(f, r.X), 1e-6);
+}
+
+// The step trace (StaticOptions::on_ptc_step, ibsolve's ptc.csv) tells every step tried: the
+// accepted ones are the solver's iterations, in order, each moving no point further than the
+// limit, the last at the result's residual; the rejected ones say why.
+TEST(StaticPtc, StepTraceReportsEveryStepTried) {
+  const Flap f = flap(6, false);
+  std::vector<ib::PtcStep> steps;
+  ib::StaticOptions ptc;
+  ptc.method = ib::StaticMethod::ptc;
+  ptc.on_ptc_step = [&](const ib::PtcStep& s) { steps.push_back(s); };
+  const ib::StaticResult r = ib::solve_static(f.forces, f.q.net.points, ptc);
+  ASSERT_TRUE(r.converged);
+  ASSERT_FALSE(steps.empty());
+  int accepted = 0, rejected = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const ib::PtcStep& s = steps[k];
+    EXPECT_EQ(s.attempt, static_cast<int>(k) + 1);
+    EXPECT_GT(s.dtau, 0.0);
+    if (s.outcome == ib::PtcOutcome::accepted) {
+      ++accepted;
+      EXPECT_EQ(s.accepted, accepted);
+      EXPECT_LE(s.longest_move, s.move_limit);
+    } else {
+      ++rejected;
+      EXPECT_EQ(s.accepted, accepted);  // a rejected step leaves the count as it was
+      if (s.outcome == ib::PtcOutcome::too_long) {
+        EXPECT_GT(s.longest_move, s.move_limit);
+      }
+    }
+  }
+  std::printf("trace: %zu steps tried, %d accepted, %d rejected; last residual %.3e N (result %.3e N)\n",
+              steps.size(), accepted, rejected, steps.back().residual, r.residual);
+  EXPECT_EQ(accepted, r.iterations);
+  EXPECT_EQ(steps.back().outcome, ib::PtcOutcome::accepted);
+  EXPECT_DOUBLE_EQ(steps.back().residual, r.residual);
 }
 
 }  // namespace
