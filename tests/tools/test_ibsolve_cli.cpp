@@ -258,18 +258,27 @@ TEST_F(IbsolveCli, TimeStepWarningAndAuto) {
     EXPECT_NE(r.output.find(what), std::string::npos) << what;
 }
 
-TEST_F(IbsolveCli, StaticModeBalancesThePressure) {
-  ib::test::QuadNet q = ib::test::build_quad_net(ib::test::square_grid(0.01, 0.01, 10, 10), 5.4e6, 1e-4);
+// A clamped square membrane of n x n quads (10 mm, E h = 540 N/m) under 16 kPa, mode "static"
+// with the given "static" block, written to dir and solved by ibsolve -q; returns the net.
+ib::test::QuadNet solve_clamped_membrane(const fs::path& dir, int n, const json& statics) {
+  ib::test::QuadNet q = ib::test::build_quad_net(ib::test::square_grid(0.01, 0.01, n, n), 5.4e6, 1e-4);
   ib::test::clamp_boundary(q, 1e4);
   fg::write_network(dir / "membrane.json", q.net);
-  const double p = 16000.0;
-  const json s = {{"mode", "static"},
-                  {"structures", json::array({{{"network", "membrane.json"}}})},
-                  {"loads", json::array({{{"type", "pressure"}, {"region", "membrane"}, {"value", p},
-                                          {"ramp", 1.0}, {"side", "along-normal"}}})}};
+  json s = {{"mode", "static"},
+            {"structures", json::array({{{"network", "membrane.json"}}})},
+            {"loads", json::array({{{"type", "pressure"}, {"region", "membrane"}, {"value", 16000.0},
+                                    {"ramp", 1.0}, {"side", "along-normal"}}})}};
+  if (!statics.is_null()) s["static"] = statics;
   ib::test::write_scene(dir, s);
-  const auto r = ibsolve(scene_arg() + " -q", dir);
-  ASSERT_EQ(r.code, 0) << r.output;
+  const auto r = ibsolve(quoted(dir / "scene.json") + " -q", dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  return q;
+}
+
+TEST_F(IbsolveCli, StaticModeBalancesThePressure) {
+  const double p = 16000.0;
+  const ib::test::QuadNet q = solve_clamped_membrane(dir, 10, json());
+  ASSERT_FALSE(HasFailure());
   const auto results = dir / "scene.results";
   const auto run = json::parse(slurp(results / "run.json"));
   EXPECT_EQ(run["status"], "completed");
@@ -297,17 +306,8 @@ TEST_F(IbsolveCli, StaticModeBalancesThePressure) {
 // one row per pseudo-time step tried, the accepted ones counted as run.json counts them, the
 // last at run.json's residual.
 TEST_F(IbsolveCli, StaticPtcWritesTheStepTrace) {
-  ib::test::QuadNet q = ib::test::build_quad_net(ib::test::square_grid(0.01, 0.01, 8, 8), 5.4e6, 1e-4);
-  ib::test::clamp_boundary(q, 1e4);
-  fg::write_network(dir / "membrane.json", q.net);
-  const json s = {{"mode", "static"},
-                  {"structures", json::array({{{"network", "membrane.json"}}})},
-                  {"static", {{"method", "ptc"}}},
-                  {"loads", json::array({{{"type", "pressure"}, {"region", "membrane"}, {"value", 16000.0},
-                                          {"ramp", 1.0}, {"side", "along-normal"}}})}};
-  ib::test::write_scene(dir, s);
-  const auto r = ibsolve(scene_arg() + " -q", dir);
-  ASSERT_EQ(r.code, 0) << r.output;
+  solve_clamped_membrane(dir, 8, {{"method", "ptc"}});
+  ASSERT_FALSE(HasFailure());
   const auto results = dir / "scene.results";
   const auto run = json::parse(slurp(results / "run.json"));
   std::istringstream csv(slurp(results / "ptc.csv"));
