@@ -40,4 +40,11 @@ if(IB_BUILD_TESTS AND IB_BENCH_PYTHON AND IB_BENCH_GMSH AND TARGET ibsolve AND T
            COMMAND "${IB_BENCH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/cases.py" --smoke
                    --tools "$<TARGET_FILE_DIR:ibsolve>" --out "${_smoke_dir}/out" --work "${_smoke_dir}/work")
   set_tests_properties(bench.cases_smoke PROPERTIES LABELS "unit;bench" TIMEOUT 180)
+  # bench/flow_study.py end to end on a tiny grid (~10 s): networks, scene, run, report.
+  set(_flow_dir "${CMAKE_CURRENT_BINARY_DIR}/flow_study_smoke")
+  add_test(NAME bench.flow_study_smoke
+           COMMAND "${IB_BENCH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/flow_study.py" --valves mitral --flows 4
+                   --grid 16 16 32 --end 0.01 --tools "$<TARGET_FILE_DIR:ibsolve>" --work "${_flow_dir}/work"
+                   --report "${_flow_dir}/flow-study.md")
+  set_tests_properties(bench.flow_study_smoke PROPERTIES LABELS "unit;bench" TIMEOUT 180)
 endif()

@@ -49,10 +49,10 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
     ptc_log.open(folder.dir() / "ptc.csv", std::ios::trunc);
     if (!ptc_log)
       throw std::runtime_error(fmt::format("{}: cannot write", (folder.dir() / "ptc.csv").string()));
-    ptc_log << "attempt,accepted,dtau,residual,longest_move,move_limit,krylov_iterations,lu,outcome\n";
+    ptc_log << "attempt,accepted,dtau,residual,longest_move,fastest_point,move_limit,krylov_iterations,lu,outcome\n";
     so.on_ptc_step = [&](const PtcStep& s) {
-      ptc_log << fmt::format("{},{},{:.6e},{:.6e},{:.6e},{:.6e},{},{},{}\n", s.attempt, s.accepted, s.dtau,
-                             s.residual, s.longest_move, s.move_limit, s.krylov_iterations, s.lu ? 1 : 0,
+      ptc_log << fmt::format("{},{},{:.6e},{:.6e},{:.6e},{},{:.6e},{},{},{}\n", s.attempt, s.accepted, s.dtau,
+                             s.residual, s.longest_move, s.fastest_point, s.move_limit, s.krylov_iterations, s.lu ? 1 : 0,
                              to_string(s.outcome))
               << std::flush;
       const auto now = std::chrono::steady_clock::now();

@@ -283,6 +283,23 @@ NewtonOutcome pretension_continuation(const ForceSum& forces, double t, Eigen::M
   }
 }
 
+// The size of a pseudo-time step's move that the displacement limit delta bounds: the 99th
+// percentile of the points' moves, but at least a quarter of the largest. With the largest
+// alone, a few points without a taut fibre (the centres of slack elements at the mitral
+// valve's commissures, pushed by the pressure on them) set every step of the creep phase:
+// in a trace of the 0.5 mm valve 5 such points were the fastest in 80 of 264 steps. The
+// percentile lets them move up to 4 delta (~the mean coupling length, below the contact
+// distance of the valve scenes) while the rest of the net keeps within delta: 0.73-0.77x the
+// steps on the mitral valve at 1.0, 0.7 and 0.5 mm (docs/benchmarks.md, "Static solver").
+// `moves` (the points' |dx|) is reordered.
+double step_move(Eigen::VectorXd& moves, double longest) {
+  constexpr double quantile = 0.99, outlier_factor = 4.0;
+  if (moves.size() == 0) return 0.0;
+  const auto k = static_cast<Eigen::Index>(quantile * static_cast<double>(moves.size() - 1));
+  std::nth_element(moves.data(), moves.data() + k, moves.data() + moves.size());
+  return std::max(moves[k], longest / outlier_factor);
+}
+
 // Pseudo-transient continuation at load t from X, updated in place (static_solver.hpp).
 NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3Xd& X, double tol,
                                int max_iterations, LinearSolve& solver,
@@ -295,22 +312,23 @@ NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3X
   Eigen::Matrix3Xd G = total_force(forces, X, t);
   out.residual = G.norm();
   Eigen::SparseMatrix<double> K, A;
-  Eigen::VectorXd dx;
+  Eigen::VectorXd dx, moves;
   tangent_matrix(forces, X, t, K);
-  const double delta = 0.5 * couplings(K, X).mean_length;  // the largest move of a point per step
+  const double delta = 0.5 * couplings(K, X).mean_length;  // the largest move per step (step_move)
   double dtau = dtau_first;
   int steps = 0;  // solves, accepted or not
   const double r_first = std::max(out.residual, std::numeric_limits<double>::min());
   PtcStep trace;
   trace.move_limit = delta;
   // Reports the step just tried (to the caller's trace, where there is one).
-  auto report = [&](PtcOutcome outcome, double residual, double longest, int krylov_before) {
+  auto report = [&](PtcOutcome outcome, double residual, double longest, Eigen::Index fastest, int krylov_before) {
     if (!on_step) return;
     trace.attempt = steps;
     trace.accepted = out.iterations;
     trace.dtau = dtau;
     trace.residual = residual;
     trace.longest_move = longest;
+    trace.fastest_point = static_cast<long>(fastest);
     trace.krylov_iterations = solver.krylov_iterations() - krylov_before;
     trace.lu = solver.solved_by_lu();
     trace.outcome = outcome;
@@ -337,39 +355,42 @@ NewtonOutcome pseudo_transient(const ForceSum& forces, double t, Eigen::Matrix3X
     const double eta = eta_max * std::min(1.0, out.residual / r_first);
     const int krylov_before = solver.krylov_iterations();
     if (!(solver.factorize(std::move(A)) && solver.solve(as_vector(G), dx, eta))) {
-      report(PtcOutcome::solve_failed, out.residual, 0.0, krylov_before);
+      report(PtcOutcome::solve_failed, out.residual, 0.0, -1, krylov_before);
       dtau *= 0.1;
       continue;
     }
     const Eigen::Map<const Eigen::Matrix3Xd> DX(dx.data(), 3, X.cols());
-    const double longest = DX.colwise().norm().maxCoeff();
+    moves = DX.colwise().norm().transpose();
+    Eigen::Index fastest = 0;
+    const double longest = moves.maxCoeff(&fastest);
     if (!std::isfinite(longest)) {
-      report(PtcOutcome::solve_failed, out.residual, 0.0, krylov_before);
+      report(PtcOutcome::solve_failed, out.residual, 0.0, -1, krylov_before);
       dtau *= 0.1;
       continue;
     }
-    if (longest > delta) {  // too long a pseudo-time step: shorten it in proportion
-      report(PtcOutcome::too_long, out.residual, longest, krylov_before);
-      dtau *= 0.5 * delta / longest;
+    const double move = step_move(moves, longest);
+    if (move > delta) {  // too long a pseudo-time step: shorten it in proportion
+      report(PtcOutcome::too_long, out.residual, longest, fastest, krylov_before);
+      dtau *= 0.5 * delta / move;
       continue;
     }
     Eigen::Matrix3Xd Xn = X + DX;
     Eigen::Matrix3Xd Gn = total_force(forces, Xn, t);
     const double rn = Gn.norm();
     if (!std::isfinite(rn) || rn > reject_growth * out.residual) {
-      report(PtcOutcome::residual_grew, out.residual, longest, krylov_before);
+      report(PtcOutcome::residual_grew, out.residual, longest, fastest, krylov_before);
       dtau *= 0.25;
       continue;
     }
     // Switched evolution relaxation, and at least x2 while the steps are short of delta
     // (a mechanism moving under a nearly constant residual).
     const double ser = out.residual / std::max(rn, std::numeric_limits<double>::min());
-    const double growth = std::max(ser, std::min(short_growth, 0.5 * delta / std::max(longest, 1e-300)));
+    const double growth = std::max(ser, std::min(short_growth, 0.5 * delta / std::max(move, 1e-300)));
     X = std::move(Xn);
     G = std::move(Gn);
     out.residual = rn;
     ++out.iterations;
-    report(PtcOutcome::accepted, rn, longest, krylov_before);
+    report(PtcOutcome::accepted, rn, longest, fastest, krylov_before);
     dtau *= std::min(growth, max_growth);
     tangent_matrix(forces, X, t, K);
   }

@@ -24,7 +24,8 @@
 // no line search and no abort on a stall: the residual may rise while a mechanism (a leaflet
 // swinging shut, a fibre net shearing) moves. dtau grows by switched evolution relaxation,
 // dtau_k+1 = dtau_k ||F_k-1|| / ||F_k||, and at least x2 while the steps are short; a step
-// that moves a point more than half the mean coupling length is redone with a shorter dtau
+// that moves the points more than half the mean coupling length (its 99th-percentile move, or a
+// quarter of its largest: a few slack points may move 4x that) is redone with a shorter dtau
 // (a displacement "CFL" limit that keeps the follower pressure and the contact pairs from
 // jumping), one that triples ||F|| with dtau / 4. As ||F|| falls, dtau -> infinity and the
 // iteration becomes Newton's (quadratic convergence at the end). The steps are inexact: the
@@ -62,7 +63,7 @@ enum class StaticMethod { newton, ptc };  // load-stepped Newton, or pseudo-tran
 enum class PtcOutcome {
   accepted,
   solve_failed,   // the linear solve failed or gave a non-finite step: dtau / 10
-  too_long,       // a point would move more than move_limit: dtau shortened in proportion
+  too_long,       // the step would move more than move_limit: dtau shortened in proportion
   residual_grew,  // ||F|| would triple: dtau / 4
 };
 struct PtcStep {
@@ -71,7 +72,8 @@ struct PtcStep {
   double dtau = 0.0;          // the pseudo-time step tried [s]
   double residual = 0.0;      // ||F||_2 after the step if accepted, else before it [N]
   double longest_move = 0.0;  // the largest |dx| of a point in the step (0 if the solve failed) [m]
-  double move_limit = 0.0;    // the largest move allowed per step [m]
+  long fastest_point = -1;    // the point that moved it (-1 if the solve failed)
+  double move_limit = 0.0;    // the displacement limit per step (static_solver.cpp, step_move) [m]
   int krylov_iterations = 0;  // BiCGSTAB iterations of the step's solve
   bool lu = false;            // the step was solved by the LU (not BiCGSTAB)
   PtcOutcome outcome = PtcOutcome::accepted;

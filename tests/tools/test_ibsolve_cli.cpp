@@ -313,7 +313,7 @@ TEST_F(IbsolveCli, StaticPtcWritesTheStepTrace) {
   std::istringstream csv(slurp(results / "ptc.csv"));
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "attempt,accepted,dtau,residual,longest_move,move_limit,krylov_iterations,lu,outcome");
+  EXPECT_EQ(line, "attempt,accepted,dtau,residual,longest_move,fastest_point,move_limit,krylov_iterations,lu,outcome");
   int rows = 0, accepted = 0;
   std::string last;
   while (std::getline(csv, line)) {
@@ -327,8 +327,8 @@ TEST_F(IbsolveCli, StaticPtcWritesTheStepTrace) {
   std::vector<std::string> fields;
   std::istringstream row(last);
   for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
-  ASSERT_EQ(fields.size(), 9u);
-  EXPECT_EQ(fields[8], "accepted");
+  ASSERT_EQ(fields.size(), 10u);
+  EXPECT_EQ(fields[9], "accepted");
   const double residual = std::stod(fields[3]);  // written with 7 digits
   EXPECT_NEAR(residual, run["static"]["residual"].get<double>(), 1e-6 * residual);
 }

@@ -101,8 +101,8 @@ TEST(StaticPtc, TensionOnlySpringsGiveAnEquilibriumWithoutCompression) {
 }
 
 // The step trace (StaticOptions::on_ptc_step, ibsolve's ptc.csv) tells every step tried: the
-// accepted ones are the solver's iterations, in order, each moving no point further than the
-// limit, the last at the result's residual; the rejected ones say why.
+// accepted ones are the solver's iterations, in order, each moving no point further than 4x
+// the limit, the last at the result's residual; the rejected ones say why.
 TEST(StaticPtc, StepTraceReportsEveryStepTried) {
   const Flap f = flap(6, false);
   std::vector<ib::PtcStep> steps;
@@ -120,7 +120,9 @@ TEST(StaticPtc, StepTraceReportsEveryStepTried) {
     if (s.outcome == ib::PtcOutcome::accepted) {
       ++accepted;
       EXPECT_EQ(s.accepted, accepted);
-      EXPECT_LE(s.longest_move, s.move_limit);
+      EXPECT_LE(s.longest_move, 4.0 * s.move_limit);  // the 99th percentile within the limit, the rest 4x
+      EXPECT_GE(s.fastest_point, 0);
+      EXPECT_LT(s.fastest_point, f.q.net.points.cols());
     } else {
       ++rejected;
       EXPECT_EQ(s.accepted, accepted);  // a rejected step leaves the count as it was
