@@ -27,7 +27,7 @@ forward phase (or at --end), so the opening, the peak and the closure are in it.
     bench/flow_study.py --valves mitral --flows 4 --grid 32 32 64   (~6 min)
     bench/flow_study.py --reuse                     re-read the runs done, run the missing ones
 
-The report (docs/flow-study.md by default, plots in docs/figures/flow_study_<valve>.png) is
+The report (docs/flow-study.md by default, plots in docs/figures/<report name>_<valve>.png) is
 rewritten after every run, so an interrupted study leaves the tables of the runs it finished.
 """
 from __future__ import annotations
@@ -61,9 +61,13 @@ PAPER_OPENING_TIMES = {"aortic": "opening begins 0.024 s, fully open 0.04 s (flo
                                  "at 0.1 s for flow 4"}
 
 
-def waveform(example, flow):
-    """(end of the forward flow [s], peak flow [L/min]) of examples/EXAMPLE/flowN.csv."""
-    d = np.loadtxt(ROOT / "examples" / example / f"flow{flow}.csv", delimiter=",", skiprows=1)
+def waveform_file(example, flow, folder=None) -> Path:
+    return (Path(folder) if folder else ROOT / "examples" / example) / f"flow{flow}.csv"
+
+
+def waveform(path):
+    """(end of the forward flow [s], peak flow [L/min]) of a flowN.csv."""
+    d = np.loadtxt(path, delimiter=",", skiprows=1)
     return float(d[d[:, 1] > 0, 0].max()), float(d[:, 1].max())
 
 
@@ -110,6 +114,8 @@ def main():
     ap.add_argument("--end-margin", type=float, default=0.05, help="[s] after the forward flow's end (0.05)")
     ap.add_argument("--dt", default="auto",
                     help='time step: "auto" (default: the stability estimate x 0.5), "scene" (the example\'s), or seconds')
+    ap.add_argument("--waveforms", type=Path,
+                    help="folder with flowN.csv to use instead of the example's (make_waveforms.py --out)")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--work", type=Path, help="work folder (default examples/<valve>/out/flow_study_<grid>)")
     ap.add_argument("--reuse", action="store_true", help="keep runs already done (same folder), run the rest")
@@ -127,7 +133,8 @@ def main():
         work = a.work / valve if a.work else ROOT / "examples" / valve / "out" / f"flow_study_{gtag}"
         nets = valve_networks(run, tools, work / "networks", valve)
         for flow in a.flows:
-            forward, q_target = waveform(valve, flow)
+            wave = waveform_file(valve, flow, a.waveforms)
+            forward, q_target = waveform(wave)
             end = a.end if a.end else round(forward + a.end_margin, 6)
             d = work / f"flow{flow}"
             d.mkdir(parents=True, exist_ok=True)
@@ -138,6 +145,7 @@ def main():
                 wall = float(wall_file.read_text())
             else:
                 sc = flow_scene(valve, flow, nets, a.grid, end)
+                sc["flow"]["waveform"] = str(wave.resolve())
                 if a.dt != "scene":
                     sc["time"]["dt"] = a.dt if a.dt == "auto" else float(a.dt)
                 (d / "scene.json").write_text(json.dumps(sc, indent=1))
@@ -193,7 +201,8 @@ def write_report(a, results, started, load0):
       f"{': the cell count of the paper' + chr(8217) + 's 64 × 32 × 32' if a.grid[0] == 32 else ''}; the examples "
       f"ship 72 × 72 × 144), time step {dt_text}, no snapshots, "
       f"{a.threads} thread(s), networks as `examples/<valve>/run.sh` makes them, run "
-      f"{'to ' + format(a.end, 'g') + ' s' if a.end else f'to {a.end_margin:g} s after the forward flow ends'}. "
+      f"{'to ' + format(a.end, 'g') + ' s' if a.end else f'to {a.end_margin:g} s after the forward flow ends'}"
+      f"{', flow waveforms from ' + str(a.waveforms) if a.waveforms else ''}. "
       "Pressure drop `dp_valve` (means over tube sections 1 cm upstream and 3 cm (mitral) / 2.5 cm (aortic) "
       "downstream), flow through the section at z = 2 cm (the forcing zone sets the prescribed profile each step, "
       "but against a closed valve the projection gives part of it back: the delivered flow is the one to compare), "
@@ -203,6 +212,7 @@ def write_report(a, results, started, load0):
         (["--flows", *map(str, a.flows)] if a.flows != [4, 3, 2, 1] else []) +
         (["--grid", *map(str, a.grid)] if a.grid != [72, 72, 144] else []) +
         (["--dt", a.dt] if a.dt != "auto" else []) +
+        (["--waveforms", str(a.waveforms)] if a.waveforms else []) +
         (["--threads", str(a.threads)] if a.threads != 1 else [])) + "\n```\n")
     for valve in a.valves:
         rows = sorted((m for (v, _), m in results.items() if v == valve), key=lambda m: m["flow"])
@@ -230,7 +240,7 @@ def write_report(a, results, started, load0):
         w("\nRuns made (start, commit, load average): " +
           "; ".join(f"flow {m['flow']}: {m['made']}" for m in rows) + ".")
         w(f"\nPaper's opening times: {PAPER_OPENING_TIMES[valve]}.\n")
-        fig = fig_dir / f"flow_study_{valve}.png"
+        fig = fig_dir / f"{a.report.stem}_{valve}.png"
         f, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4))
         for m in rows:
             ax1.plot(m["t"], m["dp"], label=f"flow {m['flow']}", lw=1)

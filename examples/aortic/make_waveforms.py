@@ -18,7 +18,16 @@ curve is C1, monotone between knots, and its plateau and local extrema sit exact
 knots. The peak is then scaled so that the cycle's mean flow (trapezoidal rule, as the
 solver interpolates linearly) equals the setting: stroke volume x rate.
 
+The shipped files have no back flow: the flow is zero after the forward phase, so nothing
+pushes the leaflets shut (docs/validation.md, "The pressure drop is set by the grid"). With
+--closing-volume V (ml), a closing back flow follows the forward phase: a negative half-sine
+lobe of that volume over --closing-time (s) from where the forward flow ends, the forward
+phase scaled up so that the net flow per cycle is still the setting. The paper's curves show
+flow reversal at closure but are not tabulated; V is a choice (a few ml is the order of a
+prosthesis's closing volume).
+
   /usr/bin/python3 make_waveforms.py --valve aortic|mitral [--out DIR] [--plot FILE.png]
+                                     [--closing-volume ML --closing-time S]
 """
 from __future__ import annotations
 
@@ -67,7 +76,13 @@ def shape(s: np.ndarray, knots) -> np.ndarray:
     return out
 
 
-def waveform(name: str, valve: str):
+def forward_end(knots) -> float:
+    """The fraction of t_open where the forward flow ends: the first zero knot after the peak."""
+    peak = max(range(len(knots)), key=lambda k: knots[k][1])
+    return next(k[0] for k in knots[peak:] if k[1] == 0.0)
+
+
+def waveform(name: str, valve: str, closing_volume_ml: float = 0.0, closing_time: float = 0.05):
     bpm, sv_ml, t_open = SETTINGS[name][0], SETTINGS[name][1], SETTINGS[name][2][valve]
     period = 60.0 / bpm
     n = int(round(period / DT))
@@ -76,7 +91,15 @@ def waveform(name: str, valve: str):
     knots = KNOTS_FAST[valve] if name == "flow4" else KNOTS[valve]
     f = shape(t / t_open, knots)
     target_mean = sv_ml * bpm / 1000.0  # L/min
-    f *= target_mean / (np.trapz(f, t) / period)
+    # forward volume = stroke volume + closing volume, so that the net per cycle is the setting
+    forward_mean = target_mean * (sv_ml + closing_volume_ml) / sv_ml
+    f *= forward_mean / (np.trapz(f, t) / period)
+    if closing_volume_ml > 0.0:
+        t0 = forward_end(knots) * t_open
+        lobe = (t > t0) & (t < t0 + closing_time)
+        # a half-sine of amplitude A [L/min] over closing_time holds A/60 * 2 closing_time / pi litres
+        amplitude = closing_volume_ml * 1e-3 * 60.0 * np.pi / (2.0 * closing_time)
+        f[lobe] = -amplitude * np.sin(np.pi * (t[lobe] - t0) / closing_time)
     return t, f, period, target_mean
 
 
@@ -92,10 +115,14 @@ def main() -> int:
     ap.add_argument("--valve", choices=["aortic", "mitral"], required=True)
     ap.add_argument("--out", default=".")
     ap.add_argument("--plot", help="also draw the four curves into this PNG")
+    ap.add_argument("--closing-volume", type=float, default=0.0, help="closing back flow [ml] (default 0: none)")
+    ap.add_argument("--closing-time", type=float, default=0.05, help="its duration [s] (0.05)")
     a = ap.parse_args()
+    if a.closing_volume < 0.0 or a.closing_time <= 0.0:
+        ap.error("--closing-volume must be >= 0 and --closing-time > 0")
     curves = {}
     for name in SETTINGS:
-        t, f, period, mean = waveform(name, a.valve)
+        t, f, period, mean = waveform(name, a.valve, a.closing_volume, a.closing_time)
         path = os.path.join(a.out, f"{name}.csv")
         with open(path, "w") as fh:
             fh.write("time_s,flow_l_per_min\n")
