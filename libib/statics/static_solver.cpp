@@ -288,9 +288,10 @@ NewtonOutcome pretension_continuation(const ForceSum& forces, double t, Eigen::M
 // alone, a few points without a taut fibre (the centres of slack elements at the mitral
 // valve's commissures, pushed by the pressure on them) set every step of the creep phase:
 // in a trace of the 0.5 mm valve 5 such points were the fastest in 80 of 264 steps. The
-// percentile lets them move up to 4 delta (~the mean coupling length, below the contact
-// distance of the valve scenes) while the rest of the net keeps within delta: 0.73-0.77x the
-// steps on the mitral valve at 1.0, 0.7 and 0.5 mm (docs/benchmarks.md, "Static solver").
+// percentile lets them move up to 4 delta (twice the mean coupling length: 0.43 mm on the
+// 0.5 mm valve, under its 0.5 mm contact distance; more on coarser meshes) while the rest of
+// the net keeps within delta: 0.73-0.77x the steps on the mitral valve at 1.0, 0.7 and 0.5 mm,
+// 0.31x at 0.35 mm (docs/benchmarks.md, "Static solver").
 // `moves` (the points' |dx|) is reordered.
 double step_move(Eigen::VectorXd& moves, double longest) {
   constexpr double quantile = 0.99, outlier_factor = 4.0;
