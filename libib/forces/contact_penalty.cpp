@@ -29,16 +29,35 @@ ContactPenalty::ContactPenalty(std::vector<fg::Index> points, std::vector<int> g
   if (!(params_.distance > 0.0) || !(params_.stiffness > 0.0))
     throw fg::InputError(fmt::format("contact: distance {} m and stiffness {} N/m must be > 0",
                                      params_.distance, params_.stiffness));
+  group_points_.resize(static_cast<std::size_t>(groups_));
+  for (std::size_t k = 0; k < points_.size(); ++k)
+    group_points_[static_cast<std::size_t>(group_[k])].push_back(points_[k]);
 }
 
 std::vector<std::pair<fg::Index, fg::Index>> ContactPenalty::pairs(const Eigen::Matrix3Xd& X) const {
-  PointHash hash;
-  hash.build(X, points_, params_.distance);
+  std::vector<PointHash> hashes(static_cast<std::size_t>(groups_));
+  for (int g = 0; g < groups_; ++g) {
+    const bool queried = [&] {
+      for (int o = 0; o < groups_; ++o)
+        if (partners(g, o)) return true;
+      return false;
+    }();
+    if (queried) hashes[static_cast<std::size_t>(g)].build(X, group_points_[static_cast<std::size_t>(g)], params_.distance);
+  }
   std::vector<std::pair<fg::Index, fg::Index>> out;
-  hash.for_each_pair(X, [&](std::size_t a, std::size_t b) {
-    if (partners_[static_cast<std::size_t>(group_[a] * groups_ + group_[b])])
-      out.emplace_back(points_[a], points_[b]);
-  });
+  for (int g1 = 0; g1 < groups_; ++g1)
+    for (int g2 = g1; g2 < groups_; ++g2) {
+      if (!partners(g1, g2)) continue;
+      const auto& p1 = group_points_[static_cast<std::size_t>(g1)];
+      const auto& p2 = group_points_[static_cast<std::size_t>(g2)];
+      const PointHash& hash2 = hashes[static_cast<std::size_t>(g2)];
+      if (g1 == g2) {  // a group in contact with itself
+        hash2.for_each_pair(X, [&](std::size_t a, std::size_t b) { out.emplace_back(p2[a], p2[b]); });
+        continue;
+      }
+      for (const fg::Index p : p1)
+        hash2.for_each_near(X, X.col(p), [&](std::size_t b) { out.emplace_back(p, p2[b]); });
+    }
   return out;
 }
 

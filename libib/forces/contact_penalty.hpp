@@ -15,7 +15,10 @@
 //
 // Point-to-point contact holds surfaces apart only if d is at least about the spacing of
 // their fibre points (otherwise a point can slip between two of the other surface): choose
-// d >= ~1.5 x the point spacing. Pairs are found with a uniform-grid hash of cell d.
+// d >= ~1.5 x the point spacing. Pairs are found with a uniform-grid hash of cell d, one per
+// group, queried only by the points of its partner groups: a search over all points together
+// spent most of its time on the ~20 neighbours each point has in its own leaflet (10 % of the
+// static mitral solve; docs/benchmarks.md, "Static solver").
 
 #include "forces/force_model.hpp"
 #include "forces/point_hash.hpp"
@@ -52,11 +55,16 @@ class ContactPenalty final : public ForceModel {
   std::string name() const override { return "contact"; }
 
  private:
+  bool partners(int g1, int g2) const {
+    return partners_[static_cast<std::size_t>(g1 * groups_ + g2)] || partners_[static_cast<std::size_t>(g2 * groups_ + g1)];
+  }
+
   std::vector<fg::Index> points_;
   std::vector<int> group_;
   std::vector<char> partners_;
   int groups_;
   ContactParams params_;
+  std::vector<std::vector<fg::Index>> group_points_;  // the points of each group
 };
 
 // Contact between the regions of one network (placed at point_offset) that share no point:

@@ -14,10 +14,7 @@ void PointHash::build(const Eigen::Matrix3Xd& X, std::span<const std::int64_t> p
   start_.assign(table + 1, 0);
   cell_.resize(n);
   for (std::size_t a = 0; a < n; ++a) {
-    const auto x = X.col(points_[a]);
-    cell_[a] = {static_cast<std::int64_t>(std::floor(x.x() / h)),
-                static_cast<std::int64_t>(std::floor(x.y() / h)),
-                static_cast<std::int64_t>(std::floor(x.z() / h))};
+    cell_[a] = cell_of(X.col(points_[a]));
     ++start_[bucket_of(cell_[a]) + 1];
   }
   for (std::size_t b = 0; b < table; ++b) start_[b + 1] += start_[b];

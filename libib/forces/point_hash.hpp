@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -22,8 +23,17 @@ class PointHash {
   template <class Visit>
   void for_each_pair(const Eigen::Matrix3Xd& X, Visit&& visit) const;
 
+  // Calls visit(b) for every list position b whose point is closer than h to x (a point of
+  // another set: the query side of a search between two sets).
+  template <class Visit>
+  void for_each_near(const Eigen::Matrix3Xd& X, const Eigen::Vector3d& x, Visit&& visit) const;
+
  private:
   std::size_t bucket_of(const std::array<std::int64_t, 3>& c) const;
+  std::array<std::int64_t, 3> cell_of(const Eigen::Vector3d& x) const {
+    return {static_cast<std::int64_t>(std::floor(x.x() / h_)), static_cast<std::int64_t>(std::floor(x.y() / h_)),
+            static_cast<std::int64_t>(std::floor(x.z() / h_))};
+  }
 
   double h_ = 1.0;
   std::vector<std::int64_t> points_;
@@ -57,6 +67,23 @@ void PointHash::for_each_pair(const Eigen::Matrix3Xd& X, Visit&& visit) const {
           }
         }
   }
+}
+
+template <class Visit>
+void PointHash::for_each_near(const Eigen::Matrix3Xd& X, const Eigen::Vector3d& x, Visit&& visit) const {
+  const double h2 = h_ * h_;
+  const std::array<std::int64_t, 3> cx = cell_of(x);
+  for (std::int64_t dz = -1; dz <= 1; ++dz)
+    for (std::int64_t dy = -1; dy <= 1; ++dy)
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        const std::array<std::int64_t, 3> c{cx[0] + dx, cx[1] + dy, cx[2] + dz};
+        const std::size_t bucket = bucket_of(c);
+        for (std::uint32_t k = start_[bucket]; k < start_[bucket + 1]; ++k) {
+          const std::uint32_t b = order_[k];
+          if (cell_[b] != c) continue;  // another cell in the same bucket
+          if ((X.col(points_[b]) - x).squaredNorm() < h2) visit(b);
+        }
+      }
 }
 
 }  // namespace ib

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <random>
+#include <utility>
 
 namespace {
 
@@ -35,21 +36,27 @@ Cloud random_cloud(int n, double box, unsigned seed) {
 // Groups 0-1 and 1-2 in contact; 0-2 not; no contact within a group.
 const std::vector<char> partners{0, 1, 0, 1, 0, 1, 0, 1, 0};
 
+// The search hashes each group and queries it from its partner groups' points; a group may
+// also be its own partner (the second table: group 0 with itself), found within its hash.
 TEST(ContactPenalty, HashedPairsAreTheBruteForcePairs) {
   const Cloud c = random_cloud(2000, 1.0, 3);
   const double d = 0.08;
-  const ib::ContactPenalty contact(c.points, c.group, partners, {d, 1.0});
-  auto found = contact.pairs(c.X);
-  for (auto& [p, q] : found) std::tie(p, q) = std::minmax(p, q);
-  std::sort(found.begin(), found.end());
-  std::vector<std::pair<fg::Index, fg::Index>> brute;
-  for (int p = 0; p < 2000; ++p)
-    for (int q = p + 1; q < 2000; ++q)
-      if (partners[static_cast<std::size_t>(c.group[p] * 3 + c.group[q])] && (c.X.col(p) - c.X.col(q)).norm() < d)
-        brute.emplace_back(p, q);
-  std::printf("%zu pairs within %.2f (brute force %zu)\n", found.size(), d, brute.size());
-  EXPECT_GT(brute.size(), 100u);
-  EXPECT_EQ(found, brute);
+  const std::vector<char> with_self{1, 1, 0, 1, 0, 1, 0, 1, 0};
+  for (const auto& table : {partners, with_self}) {
+    const ib::ContactPenalty contact(c.points, c.group, table, {d, 1.0});
+    auto found = contact.pairs(c.X);
+    for (auto& [p, q] : found)
+      if (p > q) std::swap(p, q);  // (not tie = minmax: its references alias p and q)
+    std::sort(found.begin(), found.end());
+    std::vector<std::pair<fg::Index, fg::Index>> brute;
+    for (int p = 0; p < 2000; ++p)
+      for (int q = p + 1; q < 2000; ++q)
+        if (table[static_cast<std::size_t>(c.group[p] * 3 + c.group[q])] && (c.X.col(p) - c.X.col(q)).norm() < d)
+          brute.emplace_back(p, q);
+    std::printf("%zu pairs within %.2f (brute force %zu)\n", found.size(), d, brute.size());
+    EXPECT_GT(brute.size(), 100u);
+    EXPECT_EQ(found, brute);
+  }
 }
 
 // Force = -dE/dX and tangent = finite differences of the force, on a cloud with > 5 pairs.
