@@ -51,22 +51,10 @@ inline std::size_t PointHash::bucket_of(const std::array<std::int64_t, 3>& c) co
 
 template <class Visit>
 void PointHash::for_each_pair(const Eigen::Matrix3Xd& X, Visit&& visit) const {
-  const double h2 = h_ * h_;
-  for (std::size_t a = 0; a < points_.size(); ++a) {
-    const auto& ca = cell_[a];
-    for (std::int64_t dz = -1; dz <= 1; ++dz)
-      for (std::int64_t dy = -1; dy <= 1; ++dy)
-        for (std::int64_t dx = -1; dx <= 1; ++dx) {
-          const std::array<std::int64_t, 3> c{ca[0] + dx, ca[1] + dy, ca[2] + dz};
-          const std::size_t bucket = bucket_of(c);
-          for (std::uint32_t k = start_[bucket]; k < start_[bucket + 1]; ++k) {
-            const std::uint32_t b = order_[k];
-            // b > a counts each pair once; the cell check drops other cells in the bucket.
-            if (b <= a || cell_[b] != c) continue;
-            if ((X.col(points_[a]) - X.col(points_[b])).squaredNorm() < h2) visit(a, b);
-          }
-        }
-  }
+  for (std::size_t a = 0; a < points_.size(); ++a)  // b > a counts each pair once
+    for_each_near(X, X.col(points_[a]), [&](std::size_t b) {
+      if (b > a) visit(a, b);
+    });
 }
 
 template <class Visit>
