@@ -14,7 +14,7 @@ the finest grid:
   series error  of the whole dp_valve series, ||dp - dp_ref||_2 / ||dp_ref||_2 over the
                 output times (every 5 ms)
 
-The coarsest grid (32 x 32 x 64, h = 2.5 mm: the paper's 64 x 32 x 32 resolution) also runs
+The coarsest grid (32 x 32 x 64, h = 2.5 mm: the cell count of the paper's 64 x 32 x 32) also runs
 the whole cycle (0.75 s), the issue's "one cycle of the dynamic mitral valve at 64 x 32 x 32"
 whole case (paper: 9 CPU days).
 """
@@ -111,7 +111,8 @@ def lines(rows, cycle, meta, fig_dir, rel, plot_front, fmt_g, when=None):
           f"({r['t_peak']:.3f}) | {r['opening']:.4f} | {fmt_g(r['err'])} | {fmt_g(r['err_series'])} |")
     if cycle:
         w(f"\n**One whole cycle (0 to {CYCLE_END:g} s) at {g(cycle['grid'])}** (h = {1e3 * cycle['h']:.2f} mm, the "
-          f"paper's resolution; paper: 9 CPU days), {cycle['threads']} thread(s): **{cycle['wall']:.0f} s** "
+          f"cell count of the paper's 64 × 32 × 32; paper: 9 CPU days), {cycle['threads']} thread(s): "
+          f"**{cycle['wall']:.0f} s** "
           f"({cycle['wall'] / 60:.1f} min), {cycle['steps']} steps of {1e6 * cycle['dt']:.2f} µs, "
           f"{cycle['ms_per_step']:.2f} ms per step; peak dp {cycle['peak']:.1f} mmHg at {cycle['t_peak']:.3f} s, "
           f"opening at {cycle['opening']:.4f} s. The issue's goal is 5 minutes on 2 cores.")

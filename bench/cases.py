@@ -17,7 +17,7 @@ and writes a markdown report with tables and log-log plots of error against wall
   4. The static mitral valve (examples/mitral/scene_static.json, structure only) at several
      mesh sizes, against the finest (bench/case_static_mitral.py).
   5. The dynamic mitral valve at flow 4 (examples/mitral/scene_flow4.json): the pressure drop
-     on several grids, against the finest, and one whole cycle at the paper's resolution
+     on several grids, against the finest, and one whole cycle at the paper's cell count
      (bench/case_dynamic_mitral.py; ~1 h of one core).
 
 Extras: threads 1 vs 2, peak memory per grid cell and per fibre point, and skipping measured
