@@ -28,7 +28,7 @@ each on and off, on the mitral valve (examples/mitral).
     bench/cases.py --smoke --out DIR    tiny grids, few steps (< 60 s); checks, writes into DIR
     bench/cases.py --only stages        only the fibregen/ibpost stages: replaces that section
                                         of docs/benchmarks-cases.md, the rest stays as it is
-    bench/cases.py --only static-mitral only case 4 (~10 min), likewise
+    bench/cases.py --only static-mitral only case 4 (~2 min), likewise
     bench/cases.py --only dynamic-mitral only case 5 (~1 h), likewise
 
 Every ibsolve run uses one thread (except the threads comparison), FFTW "measure" plans from
