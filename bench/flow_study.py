@@ -43,7 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
-from study_tools import ROOT, flow_scene, opening_time, run, valve_networks, valve_probes
+from study_tools import PA_PER_MMHG, ROOT, flow_scene, run, valve_crossings, valve_networks, valve_probes
 
 RHO = 1000.0
 # Section 3.2. The aortic opening peaks rise with the flow (flows 1-4); the mitral list and the
@@ -79,29 +79,22 @@ def first_maximum(t, dp, floor=1.0):
     return float("nan"), float("nan")
 
 
-def closing_time(t, area, t_open, fraction=0.1):
-    thr = area.min() + fraction * (area.max() - area.min())
-    down = np.flatnonzero((area[:-1] > thr) & (area[1:] <= thr) & (t[:-1] > t_open))
-    if down.size == 0:
-        return float("nan")
-    i = down[0]
-    return float(t[i] + (area[i] - thr) / (area[i] - area[i + 1]) * (t[i + 1] - t[i]))
-
-
 def metrics(results):
     p = valve_probes(results)
     t, dp, q, area = p["t"], p["dp"], p["flow"], p["area"]
     k = int(np.argmax(dp))
     kq = int(np.argmax(q))
-    t_open = opening_time(t, area)
+    opening, closing = valve_crossings(t, area)
+    t_open = opening[0] if opening else float("nan")
+    t_close = next((c for c in closing if c > t_open), float("nan"))
     t_first, dp_first = first_maximum(t, dp)
-    dp_q = dp[kq] * 133.322387415
+    dp_q = dp[kq] * PA_PER_MMHG
     return {"t": t.tolist(), "dp": dp.tolist(), "flow": q.tolist(), "area": area.tolist(),
             "peak": float(dp[k]), "t_peak": float(t[k]), "first_max": dp_first, "t_first_max": t_first,
             "q_peak": float(q[kq]), "t_q_peak": float(t[kq]), "dp_at_q_peak": float(dp[kq]),
             "effective_area_mm2": float(1e6 * (q[kq] / 6e4) / math.sqrt(2 * dp_q / RHO)) if dp_q > 0 else float("nan"),
             "area_gain_mm2": float(1e6 * (area.max() - area.min())), "opening": t_open,
-            "closing": closing_time(t, area, t_open) if math.isfinite(t_open) else float("nan")}
+            "closing": t_close}
 
 
 def main():

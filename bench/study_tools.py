@@ -82,15 +82,26 @@ def valve_probes(results) -> dict:
             "area": col("orifice_area")}
 
 
-def opening_time(t, area, fraction=0.1) -> float:
-    """The first upward crossing of min + fraction (max - min) by the orifice area, the rule of
-    ibsolve's valve_times (docs/scene-format.md), linearly interpolated; NaN if none."""
+def valve_crossings(t, area, fraction=0.1) -> tuple[list[float], list[float]]:
+    """Opening and closing times [s] of an orifice-area series: its upward and downward
+    crossings of min + fraction (max - min), linearly interpolated (the rule of ibsolve and
+    ibpost, libfibregen/post/valve_crossings.hpp)."""
     thr = area.min() + fraction * (area.max() - area.min())
-    up = np.flatnonzero((area[:-1] <= thr) & (area[1:] > thr))
-    if up.size == 0:
-        return float("nan")
-    i = up[0]
-    return float(t[i] + (thr - area[i]) / (area[i + 1] - area[i]) * (t[i + 1] - t[i]))
+    if not area.max() > area.min():
+        return [], []
+    opening, closing = [], []
+    for i in range(1, len(area)):
+        was, now = area[i - 1] > thr, area[i] > thr
+        if was != now:
+            w = (thr - area[i - 1]) / (area[i] - area[i - 1])
+            (opening if now else closing).append(float(t[i - 1] + w * (t[i] - t[i - 1])))
+    return opening, closing
+
+
+def opening_time(t, area, fraction=0.1) -> float:
+    """The first opening time [s] (valve_crossings), NaN if none."""
+    opening, _ = valve_crossings(t, area, fraction)
+    return opening[0] if opening else float("nan")
 
 
 def save_figure(fig, path, rel, alt) -> str:

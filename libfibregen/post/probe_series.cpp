@@ -1,6 +1,7 @@
 #include "post/probe_series.hpp"
 
 #include "network/input_error.hpp"
+#include "post/valve_crossings.hpp"
 
 #include <fmt/format.h>
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <string_view>
+#include <utility>
 
 namespace fg {
 namespace {
@@ -27,14 +29,6 @@ std::vector<std::string_view> split(std::string_view line) {
     start = comma + 1;
   }
   return out;
-}
-
-// Linear interpolation of the time where v crosses `level` between rows i-1 and i.
-double crossing_time(const std::vector<double>& t, const std::vector<double>& v, std::size_t i,
-                     double level) {
-  const double dv = v[i] - v[i - 1];
-  if (dv == 0) return t[i];
-  return t[i - 1] + (level - v[i - 1]) / dv * (t[i] - t[i - 1]);
 }
 
 std::optional<TimedValue> peak_abs(const ProbeSeries& p, int c) {
@@ -122,14 +116,10 @@ ValveEvents valve_events(const ProbeSeries& p, const ProbeColumns& cols) {
     ev.notes.push_back(fmt::format("the orifice area stays at {:.4g} m^2: the valve neither opens nor closes", min));
     return ev;
   }
-  ev.open_threshold = min + cols.open_fraction * (max.value - min);
-  bool open = a[0] > ev.open_threshold;
-  for (std::size_t i = 1; i < a.size(); ++i) {
-    const bool now = a[i] > ev.open_threshold;
-    if (now && !open) ev.opening_times.push_back(crossing_time(p.time, a, i, ev.open_threshold));
-    if (!now && open) ev.closing_times.push_back(crossing_time(p.time, a, i, ev.open_threshold));
-    open = now;
-  }
+  ValveCrossings c = valve_crossings(p.time, a, cols.open_fraction);
+  ev.open_threshold = c.threshold;
+  ev.opening_times = std::move(c.opening);
+  ev.closing_times = std::move(c.closing);
   return ev;
 }
 
