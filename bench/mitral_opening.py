@@ -27,7 +27,7 @@ import os
 
 import numpy as np
 
-from study_tools import read_frame
+from study_tools import PA_PER_MMHG, read_frame
 
 
 def fibre_lengths(x: np.ndarray, elements: np.ndarray) -> np.ndarray:
@@ -151,7 +151,7 @@ def main() -> int:
         line = [f"t={t:.3f}"]
         p = probes.get(round(t, 6))
         if p and "dp_valve" in p:
-            line.append(f"dp {float(p['dp_valve']) / 133.322:5.1f} mmHg")
+            line.append(f"dp {float(p['dp_valve']) / PA_PER_MMHG:5.1f} mmHg")
         if p and area0 is not None:
             line.append(f"area +{(float(p['orifice_area']) - area0) * 1e6:4.0f} mm2")
         if p and "flow" in p:
