@@ -16,7 +16,9 @@ the finest grid:
 
 The coarsest grid (32 x 32 x 64, h = 2.5 mm: the cell count of the paper's 64 x 32 x 32) also runs
 the whole cycle (0.75 s), the issue's "one cycle of the dynamic mitral valve at 64 x 32 x 32"
-whole case (paper: 9 CPU days).
+whole case (paper: 9 CPU days), twice: with the example's networks, and with the housing meshed
+for that grid (mesh_size h/2 = 1.25 mm instead of 0.55 mm: 7 042 points instead of 36 480, and
+fewer tethers per grid cell, so a larger "auto" dt), as a user would mesh it for that grid.
 """
 from __future__ import annotations
 
@@ -68,6 +70,14 @@ def run_case(R, smoke, threads=None):
                                         f"dynamic_mitral_{grids[0][0]}_cycle", repeats=0, threads=threads)
         cycle = _row(grids[0], run, wall, rss, res)
         cycle["threads"] = run["threads"]
+        cycle["points"] = run["points"]
+        h_mm = 1e3 * 0.08 / grids[0][0]
+        matched = valve_networks(R.run, R.tools, R.work / f"dynamic_mitral_housing_{h_mm / 2:g}mm", "mitral",
+                                 housing_mesh_size=h_mm / 2)
+        res, run, wall, rss = R.ibsolve(flow_scene("mitral", 4, matched, grids[0], CYCLE_END, every),
+                                        f"dynamic_mitral_{grids[0][0]}_cycle_matched_housing", repeats=0, threads=threads)
+        cycle["matched"] = _row(grids[0], run, wall, rss, res)
+        cycle["matched"].update(threads=run["threads"], points=run["points"], housing_mesh_size=h_mm / 2)
     return rows, cycle, {"end": end, "every": every, "reference": ref["grid"], "default": DEFAULT_GRID, "points": run["points"]}
 
 
@@ -116,6 +126,14 @@ def lines(rows, cycle, meta, fig_dir, rel, plot_front, fmt_g, when=None):
           f"({cycle['wall'] / 60:.1f} min), {cycle['steps']} steps of {1e6 * cycle['dt']:.2f} µs, "
           f"{cycle['ms_per_step']:.2f} ms per step; peak dp {cycle['peak']:.1f} mmHg at {cycle['t_peak']:.3f} s, "
           f"opening at {cycle['opening']:.4f} s. The issue's goal is 5 minutes on 2 cores.")
+        m = cycle.get("matched")
+        if m:
+            w(f"\nThe same cycle with the housing meshed for that grid (mesh_size {m['housing_mesh_size']:g} mm = h/2; "
+              f"{m['points']} fibre points instead of {cycle['points']}), {m['threads']} thread(s): **{m['wall']:.0f} s** "
+              f"({m['wall'] / 60:.1f} min, {cycle['wall'] / m['wall']:.1f}× faster), {m['steps']} steps of "
+              f"{1e6 * m['dt']:.2f} µs, {m['ms_per_step']:.2f} ms per step; peak dp {m['peak']:.1f} mmHg at "
+              f"{m['t_peak']:.3f} s ({100 * (m['peak'] / cycle['peak'] - 1):+.0f} % against the example's networks), "
+              f"opening at {m['opening']:.4f} s.")
     plotted = [r for r in rows if math.isfinite(r["err"])]
     fig = fig_dir / "cases_dynamic_mitral.png"
     if plotted:

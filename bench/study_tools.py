@@ -32,13 +32,14 @@ def read_frame(path) -> tuple[float, np.ndarray]:
     return t, np.fromfile(path, dtype="<f8", offset=64).reshape(-1, 3)
 
 
-def valve_networks(run, tools, work, example) -> dict:
+def valve_networks(run, tools, work, example, housing_mesh_size=0.55) -> dict:
     """The valve and housing networks of examples/EXAMPLE's flow scenes, made as
     examples/valve_cases.sh (dynamic_meshes) makes them: the valve at mesh_size 0.8 mm and the
-    housing at 0.55 mm, both with a 2.5 mm gap, fibregen with the example's configs (the valve's
-    gap check at the scenes' h = 80 mm / 72). run(cmd, log) runs a tool. Kept in work/ once made."""
+    housing at 0.55 mm (or housing_mesh_size [mm]), both with a 2.5 mm gap, fibregen with the
+    example's configs (the valve's gap check at the scenes' h = 80 mm / 72). run(cmd, log) runs
+    a tool. Kept in work/ once made (give another work/ for another housing size)."""
     meshes = {"valve": (f"{example}_valve.geo", 0.8, "fibregen_valve.json", ["--grid-spacing", 0.08 / 72]),
-              "housing": (f"{example}_housing.geo", 0.55, "fibregen_housing.json", [])}
+              "housing": (f"{example}_housing.geo", housing_mesh_size, "fibregen_housing.json", [])}
     work = Path(work)
     work.mkdir(parents=True, exist_ok=True)
     nets = {}

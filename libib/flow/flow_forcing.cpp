@@ -1,7 +1,9 @@
 #include "flow/flow_forcing.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace ib {
 
@@ -20,6 +22,27 @@ FlowForcing::FlowForcing(const Grid& grid, const FlowSpec& spec, double density,
   const auto [a, b] = spec.tube.plane_axes();
   for (double r2 : nodes_.r2) shape_flux_ += (1.0 - r2) * grid.h(a) * grid.h(b);
   if (!(shape_flux_ > 0.0)) throw std::invalid_argument("FlowForcing: the tube section holds no grid node");
+  if (spec.integral_control) {
+    const double alpha = spec.penalty * static_cast<double>(zone_planes_.size()) / static_cast<double>(nodes_.planes);
+    gain_ = 0.25 * std::min(alpha, 1.0);
+    std::size_t n = 0;
+    for_each_penalised(0.0, [&](Index, double) { ++n; });
+    integral_.assign(3 * n, 0.0);
+  }
+}
+
+template <class Visit> void FlowForcing::for_each_penalised(double um, Visit&& visit) const {
+  // Wall: every node outside the tube, every plane (penalty mode); in the zone always.
+  if (spec_.wall == WallTreatment::penalty) {
+    for (int p = 0; p < nodes_.planes; ++p)
+      for (Index o : nodes_.outside) visit(p * nodes_.axial_stride + o, 0.0);
+  } else {
+    for (int p : zone_planes_)
+      for (Index o : nodes_.outside) visit(p * nodes_.axial_stride + o, 0.0);
+  }
+  // Zone: towards the discrete-flux-normalised Poiseuille profile.
+  for (int p : zone_planes_)
+    for (std::size_t n = 0; n < nodes_.inside.size(); ++n) visit(p * nodes_.axial_stride + nodes_.inside[n], um * (1.0 - nodes_.r2[n]));
 }
 
 double FlowForcing::u_max(double t) const { return spec_.waveform.at(t) / shape_flux_; }
@@ -27,26 +50,44 @@ double FlowForcing::u_max(double t) const { return spec_.waveform.at(t) / shape_
 void FlowForcing::add(double t, const VectorField& u, VectorField& f, double scale) const {
   const int ax = spec_.tube.axis;
   const double k = scale * kappa_;
-  const auto damp = [&](Index c) {
+  // The integrator calls this at t^{n+1/2} with u^n, and the force sets u^{n+1}: aim at the
+  // target of t^{n+1}.
+  const bool integral = !integral_.empty();
+  std::size_t i = 0;
+  for_each_penalised(u_max(t + 0.5 * dt_), [&](Index c, double target) {
     for (int d = 0; d < 3; ++d) f[d][c] -= k * u[d][c];
-  };
-  // Wall: every node outside the tube, every plane (penalty mode); in the zone always.
-  if (spec_.wall == WallTreatment::penalty) {
-    for (int p = 0; p < nodes_.planes; ++p)
-      for (Index o : nodes_.outside) damp(p * nodes_.axial_stride + o);
-  } else {
-    for (int p : zone_planes_)
-      for (Index o : nodes_.outside) damp(p * nodes_.axial_stride + o);
-  }
-  // Zone: towards the discrete-flux-normalised Poiseuille profile. The integrator calls this
-  // at t^{n+1/2} with u^n, and the force sets u^{n+1}: aim at the target of t^{n+1}.
-  const double um = u_max(t + 0.5 * dt_);
-  for (int p : zone_planes_)
-    for (std::size_t n = 0; n < nodes_.inside.size(); ++n) {
-      const Index c = p * nodes_.axial_stride + nodes_.inside[n];
-      damp(c);
-      f[ax][c] += k * um * (1.0 - nodes_.r2[n]);
+    f[ax][c] += k * target;
+    if (integral) {
+      for (int d = 0; d < 3; ++d) f[d][c] += k * integral_[i + std::size_t(d)];
+      i += 3;
     }
+  });
+}
+
+void FlowForcing::update(double t, const VectorField& u) {
+  if (integral_.empty()) return;
+  const int ax = spec_.tube.axis;
+  std::size_t i = 0;
+  for_each_penalised(u_max(t), [&](Index c, double target) {
+    for (int d = 0; d < 3; ++d) integral_[i + std::size_t(d)] += gain_ * ((d == ax ? target : 0.0) - u[d][c]);
+    i += 3;
+  });
+}
+
+void FlowForcing::restore(const std::vector<double>& b) {
+  if (b.size() != integral_.size())
+    throw std::invalid_argument("FlowForcing: the integral term has " + std::to_string(b.size()) + " values, the scene's flow needs " +
+                                std::to_string(integral_.size()));
+  integral_ = b;
+}
+
+double FlowForcing::zone_flux(const VectorField& u) const {
+  const int ax = spec_.tube.axis;
+  const auto [a, b] = spec_.tube.plane_axes();
+  double sum = 0.0;
+  for (int p : zone_planes_)
+    for (Index o : nodes_.inside) sum += u[ax][p * nodes_.axial_stride + o];
+  return sum * grid_.h(a) * grid_.h(b) / static_cast<double>(zone_planes_.size());
 }
 
 }  // namespace ib

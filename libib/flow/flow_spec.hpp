@@ -35,6 +35,10 @@ struct FlowSpec {
   // the velocity error removed per step. Explicit in u^n, stable for values in (0, 2); 1
   // removes the whole error in one step (a split step with exact damping).
   double penalty = 1.0;
+  // Integral control of the penalised nodes (flow/flow_forcing.hpp): the zone and the wall also
+  // carry the pressure gradient that a valve downstream sets up, so that the tube carries F(t)
+  // and not F(t) less a slip proportional to dt times that gradient.
+  bool integral_control = true;
 };
 
 enum class FlowProbeType {

@@ -64,9 +64,18 @@ std::vector<std::string> probe_columns(const Scene& scene) {
 }
 
 // What the checkpoint must match on resume, and the guard's reference energy.
+// What the checkpoint must match on resume, and the guard's reference energy.
 json checkpoint_metadata(const Scene& scene, const Grid& grid, Index num_points, double initial_energy) {
   return {{"grid", grid.n}, {"points", num_points}, {"dt", scene.time.dt},
           {"initial_energy", initial_energy}};
+}
+
+// The state's checkpoint, with the flow forcing's integral term where there is one (a resumed
+// run must continue with it to be bit-identical).
+Checkpoint checkpoint_with(const IbState& state, const std::string& meta, const FlowForcing* forcing) {
+  Checkpoint c = checkpoint_of(state, meta);
+  if (forcing && !forcing->integral().empty()) c.arrays.emplace_back("flow_integral", forcing->integral());
+  return c;
 }
 
 class Outputs {
@@ -267,6 +276,11 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
       spdlog::warn("{}: the checkpoint was written with dt = {} s, the scene has {} s: the "
                    "continuation will not match an uninterrupted run", file.string(),
                    meta["dt"].get<double>(), scene.time.dt);
+    if (forcing && !forcing->integral().empty()) {
+      // Absent in a checkpoint of a run without integral control: it starts from zero then.
+      const auto it = std::find_if(c.arrays.begin(), c.arrays.end(), [](const auto& a) { return a.first == "flow_integral"; });
+      if (it != c.arrays.end()) forcing->restore(c.array("flow_integral", forcing->integral().size(), file));
+    }
     resume_step = state.step;
   } else {
     state = make_state(grid, setup.X);
@@ -317,6 +331,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   const std::int64_t first_step = state.step;
   while (state.step < T.num_steps) {
     integ.step(state, dt);
+    if (forcing) forcing->update(state.t, state.u);
     const std::int64_t n = state.step;
     const bool output = due(n, T.output_stride) || n == T.num_steps;
     const bool checkpoint = due(n, T.checkpoint_every) && n != T.num_steps;
@@ -343,7 +358,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
 
     t0 = Clock::now();
     if (checkpoint) {
-      write_checkpoint(folder.checkpoint_path(), checkpoint_of(state, meta));
+      write_checkpoint(folder.checkpoint_path(), checkpoint_with(state, meta, forcing ? &*forcing : nullptr));
       last_checkpoint = fmt::format("{} (step {})", folder.checkpoint_path().string(), n);
     }
     times.checkpoint += seconds_since(t0);
@@ -364,7 +379,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   const bool interrupted = summary.ok && state.step < T.num_steps && !settle.settled;
   if (summary.ok && !interrupted) {
     const auto t0 = Clock::now();
-    write_checkpoint(folder.checkpoint_path(), checkpoint_of(state, meta));
+    write_checkpoint(folder.checkpoint_path(), checkpoint_with(state, meta, forcing ? &*forcing : nullptr));
     times.checkpoint += seconds_since(t0);
   }
   if (settle.active) {

@@ -64,6 +64,7 @@ FlowSpec parse_flow(JsonReader r, const fs::path& base, const Eigen::Vector3d& b
                    "(the Eulerian wall, no points) or \"tethered\" (a tube network among the structures)");
   f.wall = static_cast<WallTreatment>(wall);
   f.penalty = r.number("penalty", f.penalty, 1.0e-6, 1.999);
+  f.integral_control = r.boolean("integral_control", f.integral_control);
   r.finish();
   return f;
 }
@@ -129,7 +130,8 @@ json flow_to_json(const FlowSpec& f) {
           {"zone_centre", f.zone_centre},
           {"zone_length", f.zone_length},
           {"wall", to_string(f.wall)},
-          {"penalty", f.penalty}};
+          {"penalty", f.penalty},
+          {"integral_control", f.integral_control}};
 }
 
 json flow_probe_to_json(const FlowProbeSpec& p) {

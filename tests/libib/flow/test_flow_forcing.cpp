@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -30,6 +31,7 @@ TEST(FlowForcing, DeliversTheSteadyFlowRateWithinTwoPercent) {
   std::printf("  t [s]      Q(z=0.75) / F\n");
   for (int n = 1; n <= 400; ++n) {
     integ.step(s, c.dt);
+    forcing.update(s.t, s.u);
     if (n % 100 == 0) std::printf("  %.4f     %.5f\n", s.t, section.flux(s.u, 0.75) / Q);
   }
   const double q = section.flux(s.u, 0.75);
@@ -60,6 +62,7 @@ TEST(FlowForcing, FollowsAVaryingWaveformWithinTwoPercent) {
   std::printf("  t [s]      F [m^3/s]    Q(z=0.75) / F(t)\n");
   for (int n = 1; n <= 2500; ++n) {  // one period
     integ.step(s, c.dt);
+    forcing.update(s.t, s.u);
     const double ratio = section.flux(s.u, 0.75) / F(s.t);
     worst = std::max(worst, std::abs(ratio - 1.0));
     if (n % 250 == 0) std::printf("  %.4f     %.5f      %.5f\n", s.t, F(s.t), ratio);
@@ -67,6 +70,49 @@ TEST(FlowForcing, FollowsAVaryingWaveformWithinTwoPercent) {
   std::printf("  worst |Q/F - 1| = %.3g\n", worst);
   EXPECT_LT(worst, 0.02);
   std::filesystem::remove(file);
+}
+
+// A resistance downstream of the zone: a porous plug (Darcy drag f = -c u over z in [0.6,
+// 0.7) inside the tube, explicit like the wall: c dt / rho = 0.5). Without flux control the
+// zone's proportional force holds the plug's pressure drop only with a slip of
+// ~ Dp dt / (rho penalty L_zone) (flow_forcing.hpp): the zone's flux falls short of F by a
+// quarter. With it the zone's flux is F to round-off in steady state. What still falls short
+// downstream of the plug is the flow that bypasses it through the penalised wall (r >= R),
+// which holds a pressure gradient only with a slip of dt |grad p| / rho as well: printed and
+// bounded here, measured on the mitral valve in docs/validation.md ("Flux control").
+TEST(FlowForcing, FluxControlHoldsTheFlowAgainstAResistance) {
+  const double Q = 0.05;
+  std::printf("  integral       zone Q / F   Q(z=0.85) / F   max b [m/s]  dp(0.55 - 0.8) [Pa]\n");
+  double zone_on = 0.0, zone_off = 0.0, down_on = 0.0, down_off = 0.0;
+  for (bool control : {false, true}) {
+    auto c = tube_case(16, steady(Q));
+    c.spec.zone_length = 0.125;  // two planes of 16: alpha = 1/8, as short as the examples' zones
+    c.spec.integral_control = control;
+    IbIntegrator integ(c.grid, c.params, {});
+    FlowForcing forcing(c.grid, c.spec, c.params.density, c.dt);
+    const PlaneNodes nodes = plane_nodes(c.grid, c.spec.tube);
+    const double drag = 0.5 * c.params.density / c.dt;
+    integ.set_body_force([&](double t, const VectorField& u, double scale, VectorField& f) {
+      forcing.add(t, u, f, scale);
+      for (int k = 0; k < c.grid.n[2]; ++k) {
+        const double z = c.grid.h(2) * k;
+        if (z < 0.6 || z >= 0.7) continue;
+        for (Index o : nodes.inside) f[2][k * nodes.axial_stride + o] -= scale * drag * u[2][k * nodes.axial_stride + o];
+      }
+    });
+    const IbState s = test::run_from_poiseuille(integ, forcing, c, 1000);
+    const SectionProbe section(c.grid, c.spec.tube);
+    const double zone = forcing.zone_flux(s.u) / Q, down = section.flux(s.u, 0.85) / Q;
+    const ScalarField p = integ.pressure(s);
+    const auto& b = forcing.integral();
+    std::printf("  %-14s %-12.7f %-15.6f %-12.4f %.5g\n", control ? "on" : "off", zone, down,
+                b.empty() ? 0.0 : *std::max_element(b.begin(), b.end()), section.mean(p, 0.55) - section.mean(p, 0.8));
+    (control ? zone_on : zone_off) = zone;
+    (control ? down_on : down_off) = down;
+  }
+  EXPECT_LT(zone_off, 0.8);  // the slip the control removes (it would pass unnoticed otherwise)
+  EXPECT_NEAR(zone_on, 1.0, 1.0e-6);
+  EXPECT_GT(down_on, down_off + 0.15);  // and most of it reaches the far side of the plug
 }
 
 // Steady Poiseuille flow: the pressure-drop probe between z = 0.6 and 0.9 against
@@ -86,9 +132,7 @@ TEST(FlowForcing, PoiseuillePressureDropConvergesUnderRefinement) {
     IbIntegrator integ(c.grid, c.params, {});
     FlowForcing forcing(c.grid, c.spec, c.params.density, c.dt);
     integ.set_body_force([&](double t, const VectorField& u, double scale, VectorField& f) { forcing.add(t, u, f, scale); });
-    IbState s = make_state(c.grid, Eigen::Matrix3Xd(3, 0));
-    test::set_poiseuille(c.grid, c.spec.tube, forcing.u_max(0.0), s.u);
-    for (int k = 0; k < 300; ++k) integ.step(s, c.dt);
+    const IbState s = test::run_from_poiseuille(integ, forcing, c, 300);
     const SectionProbe section(c.grid, c.spec.tube);
     const double q = section.flux(s.u, 0.75);
     const ScalarField p = integ.pressure(s);

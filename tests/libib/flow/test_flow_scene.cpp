@@ -67,6 +67,7 @@ TEST_F(FlowSceneTest, ParsesTheFlowBlockAndProbes) {
   EXPECT_DOUBLE_EQ(s.flow->zone_centre, 0.13);
   EXPECT_EQ(s.flow->zone_length, 0.0);  // default: four cells
   EXPECT_EQ(s.flow->wall, ib::WallTreatment::penalty);
+  EXPECT_TRUE(s.flow->integral_control);  // default on
   EXPECT_DOUBLE_EQ(s.flow->waveform.at(0.5), 12.0e-3 / 60.0);
   EXPECT_DOUBLE_EQ(s.flow->waveform.at(1.5), 12.0e-3 / 60.0);  // periodic by default
   ASSERT_EQ(s.probes.size(), 1u);
@@ -82,6 +83,10 @@ TEST_F(FlowSceneTest, ParsesTheFlowBlockAndProbes) {
   EXPECT_EQ(again.flow->waveform.flow, s.flow->waveform.flow);
   EXPECT_EQ(again.flow_probes.size(), 4u);
   EXPECT_EQ(ib::flow_probe_columns(again.flow_probes), ib::flow_probe_columns(s.flow_probes));
+  auto off = scene();
+  off["flow"]["integral_control"] = false;
+  EXPECT_FALSE(parse(off).flow->integral_control);
+  EXPECT_FALSE(parse(ib::scene_to_json(parse(off))).flow->integral_control);
 }
 
 TEST_F(FlowSceneTest, BadInputNamesTheKey) {
@@ -103,6 +108,9 @@ TEST_F(FlowSceneTest, BadInputNamesTheKey) {
   j = scene();
   j["flow"]["penalty"] = 2.5;
   expect_error(j, {"flow.penalty"});
+  j = scene();
+  j["flow"]["integral_control"] = "yes";
+  expect_error(j, {"flow.integral_control"});
   j = scene();
   j.erase("flow");
   expect_error(j, {"probes[1]", "needs the scene's \"flow\" block"});

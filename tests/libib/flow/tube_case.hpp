@@ -62,4 +62,16 @@ inline void set_poiseuille(const Grid& g, const TubeSection& tube, double u_max,
       }
 }
 
+// Starts from the zone's Poiseuille profile and runs `steps` steps, each followed by the
+// forcing's integral-control update, as the driver does.
+inline IbState run_from_poiseuille(IbIntegrator& integ, FlowForcing& forcing, const TubeCase& c, int steps) {
+  IbState s = make_state(c.grid, Eigen::Matrix3Xd(3, 0));
+  set_poiseuille(c.grid, c.spec.tube, forcing.u_max(0.0), s.u);
+  for (int k = 0; k < steps; ++k) {
+    integ.step(s, c.dt);
+    forcing.update(s.t, s.u);
+  }
+  return s;
+}
+
 }  // namespace ib::test

@@ -26,22 +26,9 @@ std::string slurp(const fs::path& f) {
   return s.str();
 }
 
-class ResumeWithPredictor : public ::testing::TestWithParam<const char*> {};
-
-// With either predictor (the extrapolating one keeps the last step's point velocity in the
-// checkpoint).
-TEST_P(ResumeWithPredictor, InterruptedAndResumedRunIsBitIdentical) {
-  ib::test::MembraneSpec spec;
-  spec.n = 6;
-  const auto net = ib::test::membrane_network(spec);
-  const auto dir = ib::test::fresh_test_dir(std::string("resume_") + GetParam());
-  const double dt = 1e-4;
-  auto j = ib::test::membrane_scene(dir, net, 0.04, 16, dt, 40 * dt, 5 * dt);
-  j["fluid"]["convection"] = true;
-  j["time"]["checkpoint_every"] = 10;
-  j["predictor"] = GetParam();
-  j["initial_velocity"] = {{"type", "taylor-green"}, {"amplitude", 0.02}};
-  j["probes"].push_back({{"name", "u_mid"}, {"type", "velocity"}, {"at", {0.01, 0.013, 0.02}}});
+// Runs scene j in DIR whole, then interrupted at step 23 (its last checkpoint at step 20) and
+// resumed, and expects the same frames, probes and log, bit for bit.
+void expect_bit_identical_resume(const fs::path& dir, const nlohmann::json& j) {
   const auto scene = ib::read_scene(ib::test::write_scene(dir, j));
 
   ib::RunOptions opt;
@@ -81,6 +68,42 @@ TEST_P(ResumeWithPredictor, InterruptedAndResumedRunIsBitIdentical) {
   EXPECT_GT(moved, 1e-7);  // the comparison means something only if the points moved
   EXPECT_EQ(slurp(dir / "whole" / "probes.csv"), slurp(dir / "pieces" / "probes.csv"));
   EXPECT_EQ(slurp(dir / "whole" / "log.txt"), slurp(dir / "pieces" / "log.txt"));
+}
+
+nlohmann::json resume_scene(const fs::path& dir, double dt) {
+  ib::test::MembraneSpec spec;
+  spec.n = 6;
+  auto j = ib::test::membrane_scene(dir, ib::test::membrane_network(spec), 0.04, 16, dt, 40 * dt, 5 * dt);
+  j["fluid"]["convection"] = true;
+  j["time"]["checkpoint_every"] = 10;
+  j["probes"].push_back({{"name", "u_mid"}, {"type", "velocity"}, {"at", {0.01, 0.013, 0.02}}});
+  return j;
+}
+
+class ResumeWithPredictor : public ::testing::TestWithParam<const char*> {};
+
+// With either predictor (the extrapolating one keeps the last step's point velocity in the
+// checkpoint).
+TEST_P(ResumeWithPredictor, InterruptedAndResumedRunIsBitIdentical) {
+  const auto dir = ib::test::fresh_test_dir(std::string("resume_") + GetParam());
+  auto j = resume_scene(dir, 1e-4);
+  j["predictor"] = GetParam();
+  j["initial_velocity"] = {{"type", "taylor-green"}, {"amplitude", 0.02}};
+  expect_bit_identical_resume(dir, j);
+}
+
+// Flow driving with flux control: the forcing's integral term rides in the checkpoint.
+TEST(Resume, FlowSceneWithFluxControlIsBitIdentical) {
+  const auto dir = ib::test::fresh_test_dir("resume_flow");
+  auto j = resume_scene(dir, 1e-4);
+  {
+    std::ofstream w(dir / "flow.csv");
+    w << "time,flow\n0,0\n0.002,2e-6\n0.004,1e-6\n";
+  }
+  j["flow"] = {{"centre", {0.02, 0.02}}, {"radius", 0.015}, {"waveform", "flow.csv"}, {"flow_unit", "m^3/s"},
+               {"zone_centre", 0.035}, {"zone_length", 0.005}};
+  j["probes"].push_back({{"name", "q"}, {"type", "flow_rate"}, {"at", 0.02}});
+  expect_bit_identical_resume(dir, j);  // fails if the resumed run starts with C = 0
 }
 
 INSTANTIATE_TEST_SUITE_P(Predictors, ResumeWithPredictor, ::testing::Values("interpolate", "extrapolate"));
