@@ -47,4 +47,10 @@ if(IB_BUILD_TESTS AND IB_BENCH_PYTHON AND IB_BENCH_GMSH AND TARGET ibsolve AND T
                    --grid 16 16 32 --end 0.01 --tools "$<TARGET_FILE_DIR:ibsolve>" --work "${_flow_dir}/work"
                    --report "${_flow_dir}/flow-study.md")
   set_tests_properties(bench.flow_study_smoke PROPERTIES LABELS "unit;bench" TIMEOUT 180)
+  # bench/cycles_study.py end to end: two 10 ms cycles on a tiny grid, analysed cycle by cycle.
+  set(_cycles_dir "${CMAKE_CURRENT_BINARY_DIR}/cycles_study_smoke")
+  add_test(NAME bench.cycles_study_smoke
+           COMMAND "${IB_BENCH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/cycles_study.py" --smoke
+                   --tools "$<TARGET_FILE_DIR:ibsolve>" --work "${_cycles_dir}")
+  set_tests_properties(bench.cycles_study_smoke PROPERTIES LABELS "unit;bench" TIMEOUT 180)
 endif()

@@ -109,6 +109,8 @@ def main():
                     help='time step: "auto" (default: the stability estimate x 0.5), "scene" (the example\'s), or seconds')
     ap.add_argument("--waveforms", type=Path,
                     help="folder with flowN.csv to use instead of the example's (make_waveforms.py --out)")
+    ap.add_argument("--housing-mesh-size", type=float,
+                    help="[mm] mesh the housing at this size instead of the example's 0.55 mm (e.g. h/2 for the grid)")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--work", type=Path, help="work folder (default examples/<valve>/out/flow_study_<grid>)")
     ap.add_argument("--reuse", action="store_true", help="keep runs already done (same folder), run the rest")
@@ -124,7 +126,11 @@ def main():
     results = {}
     for valve in a.valves:
         work = a.work / valve if a.work else ROOT / "examples" / valve / "out" / f"flow_study_{gtag}"
-        nets = valve_networks(run, tools, work / "networks", valve)
+        if a.housing_mesh_size:
+            nets = valve_networks(run, tools, work / f"networks_housing_{a.housing_mesh_size:g}mm", valve,
+                                  housing_mesh_size=a.housing_mesh_size)
+        else:
+            nets = valve_networks(run, tools, work / "networks", valve)
         for flow in a.flows:
             wave = waveform_file(valve, flow, a.waveforms)
             forward, q_target = waveform(wave)
@@ -193,19 +199,21 @@ def write_report(a, results, started, load0):
       f"`examples/<valve>/scene_flowN.json` on a {gtag} grid (h = {80 / a.grid[0]:.2f} mm"
       f"{': the cell count of the paper' + chr(8217) + 's 64 × 32 × 32' if a.grid[0] == 32 else ''}; the examples "
       f"ship 72 × 72 × 144), time step {dt_text}, no snapshots, "
-      f"{a.threads} thread(s), networks as `examples/<valve>/run.sh` makes them, run "
+      f"{a.threads} thread(s), networks as `examples/<valve>/run.sh` makes them"
+      f"{f' but the housing meshed at {a.housing_mesh_size:g} mm' if a.housing_mesh_size else ''}, run "
       f"{'to ' + format(a.end, 'g') + ' s' if a.end else f'to {a.end_margin:g} s after the forward flow ends'}"
       f"{', flow waveforms from ' + str(a.waveforms) if a.waveforms else ''}. "
       "Pressure drop `dp_valve` (means over tube sections 1 cm upstream and 3 cm (mitral) / 2.5 cm (aortic) "
-      "downstream), flow through the section at z = 2 cm (the forcing zone sets the prescribed profile each step, "
-      "but against a closed valve the projection gives part of it back: the delivered flow is the one to compare), "
-      "orifice area from the rebuilt quads.\n")
+      "downstream), flow through the section at z = 2 cm (the flow forcing's integral control makes it the prescribed "
+      "F(t) within a few per cent, docs/validation.md \"Integral control of the flow forcing\"; runs without it "
+      "delivered 22-37 % less at this grid), orifice area from the rebuilt quads.\n")
     w("```sh\n" + "bench/flow_study.py " + " ".join(
         (["--valves", *a.valves] if a.valves != ["mitral", "aortic"] else []) +
         (["--flows", *map(str, a.flows)] if a.flows != [4, 3, 2, 1] else []) +
         (["--grid", *map(str, a.grid)] if a.grid != [72, 72, 144] else []) +
         (["--dt", a.dt] if a.dt != "auto" else []) +
         (["--waveforms", str(a.waveforms)] if a.waveforms else []) +
+        (["--housing-mesh-size", format(a.housing_mesh_size, "g")] if a.housing_mesh_size else []) +
         (["--threads", str(a.threads)] if a.threads != 1 else [])) + "\n```\n")
     for valve in a.valves:
         rows = sorted((m for (v, _), m in results.items() if v == valve), key=lambda m: m["flow"])

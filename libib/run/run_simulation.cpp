@@ -64,7 +64,6 @@ std::vector<std::string> probe_columns(const Scene& scene) {
 }
 
 // What the checkpoint must match on resume, and the guard's reference energy.
-// What the checkpoint must match on resume, and the guard's reference energy.
 json checkpoint_metadata(const Scene& scene, const Grid& grid, Index num_points, double initial_energy) {
   return {{"grid", grid.n}, {"points", num_points}, {"dt", scene.time.dt},
           {"initial_energy", initial_energy}};
@@ -279,7 +278,12 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
     if (forcing && !forcing->integral().empty()) {
       // Absent in a checkpoint of a run without integral control: it starts from zero then.
       const auto it = std::find_if(c.arrays.begin(), c.arrays.end(), [](const auto& a) { return a.first == "flow_integral"; });
-      if (it != c.arrays.end()) forcing->restore(c.array("flow_integral", forcing->integral().size(), file));
+      if (it != c.arrays.end())
+        forcing->restore(c.array("flow_integral", forcing->integral().size(), file));
+      else
+        spdlog::warn("{}: the checkpoint has no flow_integral (a run without flow.integral_control): the "
+                     "integral term starts from zero, so the continuation will not match an uninterrupted run",
+                     file.string());
     }
     resume_step = state.step;
   } else {
