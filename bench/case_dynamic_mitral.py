@@ -57,6 +57,7 @@ def run_case(R, smoke, threads=None):
     for grid in grids:
         res, run, wall, rss = R.ibsolve(flow_scene("mitral", 4, nets, grid, end, every), f"dynamic_mitral_{grid[0]}", repeats=0)
         rows.append(_row(grid, run, wall, rss, res))
+    points = run["points"]  # of the grid runs (the matched-housing cycle below has fewer)
     ref = rows[-1]
     for r in rows:
         is_ref = r is ref
@@ -78,7 +79,7 @@ def run_case(R, smoke, threads=None):
                                         f"dynamic_mitral_{grids[0][0]}_cycle_matched_housing", repeats=0, threads=threads)
         cycle["matched"] = _row(grids[0], run, wall, rss, res)
         cycle["matched"].update(threads=run["threads"], points=run["points"], housing_mesh_size=h_mm / 2)
-    return rows, cycle, {"end": end, "every": every, "reference": ref["grid"], "default": DEFAULT_GRID, "points": run["points"]}
+    return rows, cycle, {"end": end, "every": every, "reference": ref["grid"], "default": DEFAULT_GRID, "points": points}
 
 
 def check(rows):

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -22,11 +23,12 @@ FlowForcing::FlowForcing(const Grid& grid, const FlowSpec& spec, double density,
   const auto [a, b] = spec.tube.plane_axes();
   for (double r2 : nodes_.r2) shape_flux_ += (1.0 - r2) * grid.h(a) * grid.h(b);
   if (!(shape_flux_ > 0.0)) throw std::invalid_argument("FlowForcing: the tube section holds no grid node");
+  zone_length_ = static_cast<double>(zone_planes_.size()) * h;
   if (spec.integral_control) {
     const double alpha = spec.penalty * static_cast<double>(zone_planes_.size()) / static_cast<double>(nodes_.planes);
     gain_ = 0.25 * std::min(alpha, 1.0);
     std::size_t n = 0;
-    for_each_penalised(0.0, [&](Index, double) { ++n; });
+    for_each_penalised(0.0, [&](Index, double, bool) { ++n; });
     integral_.assign(3 * n, 0.0);
   }
 }
@@ -35,17 +37,26 @@ template <class Visit> void FlowForcing::for_each_penalised(double um, Visit&& v
   // Wall: every node outside the tube, every plane (penalty mode); in the zone always.
   if (spec_.wall == WallTreatment::penalty) {
     for (int p = 0; p < nodes_.planes; ++p)
-      for (Index o : nodes_.outside) visit(p * nodes_.axial_stride + o, 0.0);
+      for (Index o : nodes_.outside) visit(p * nodes_.axial_stride + o, 0.0, false);
   } else {
     for (int p : zone_planes_)
-      for (Index o : nodes_.outside) visit(p * nodes_.axial_stride + o, 0.0);
+      for (Index o : nodes_.outside) visit(p * nodes_.axial_stride + o, 0.0, false);
   }
   // Zone: towards the discrete-flux-normalised Poiseuille profile.
   for (int p : zone_planes_)
-    for (std::size_t n = 0; n < nodes_.inside.size(); ++n) visit(p * nodes_.axial_stride + nodes_.inside[n], um * (1.0 - nodes_.r2[n]));
+    for (std::size_t n = 0; n < nodes_.inside.size(); ++n)
+      visit(p * nodes_.axial_stride + nodes_.inside[n], um * (1.0 - nodes_.r2[n]), true);
 }
 
 double FlowForcing::u_max(double t) const { return spec_.waveform.at(t) / shape_flux_; }
+
+double FlowForcing::back_pressure(double t) const {
+  const auto& b = spec_.back_pressure;
+  if (!pumping(t)) return 0.0;
+  const double s = t - b.start;
+  if (b.ramp <= 0.0 || s >= b.ramp) return b.value;
+  return b.value * 0.5 * (1.0 - std::cos(std::numbers::pi * s / b.ramp));  // smooth
+}
 
 void FlowForcing::add(double t, const VectorField& u, VectorField& f, double scale) const {
   const int ax = spec_.tube.axis;
@@ -53,14 +64,15 @@ void FlowForcing::add(double t, const VectorField& u, VectorField& f, double sca
   // The integrator calls this at t^{n+1/2} with u^n, and the force sets u^{n+1}: aim at the
   // target of t^{n+1}.
   const bool integral = !integral_.empty();
+  const bool pump = pumping(t);
+  const double head = pump ? -scale * back_pressure(t) / zone_length_ : 0.0;  // [N/m^3] x scale
   std::size_t i = 0;
-  for_each_penalised(u_max(t + 0.5 * dt_), [&](Index c, double target) {
-    for (int d = 0; d < 3; ++d) f[d][c] -= k * u[d][c];
-    f[ax][c] += k * target;
-    if (integral) {
-      for (int d = 0; d < 3; ++d) f[d][c] += k * integral_[i + std::size_t(d)];
-      i += 3;
-    }
+  for_each_penalised(u_max(t + 0.5 * dt_), [&](Index c, double target, bool zone) {
+    const bool axial_free = pump && zone;  // the pump's axial force replaces the control there
+    for (int d = 0; d < 3; ++d)
+      if (!(axial_free && d == ax)) f[d][c] += k * ((d == ax ? target : 0.0) - u[d][c] + (integral ? integral_[i + std::size_t(d)] : 0.0));
+    if (axial_free) f[ax][c] += head;
+    if (integral) i += 3;
   });
 }
 
@@ -68,8 +80,10 @@ void FlowForcing::update(double t, const VectorField& u) {
   if (integral_.empty()) return;
   const int ax = spec_.tube.axis;
   std::size_t i = 0;
-  for_each_penalised(u_max(t), [&](Index c, double target) {
-    for (int d = 0; d < 3; ++d) integral_[i + std::size_t(d)] += gain_ * ((d == ax ? target : 0.0) - u[d][c]);
+  const bool pump = pumping(t);
+  for_each_penalised(u_max(t), [&](Index c, double target, bool zone) {
+    for (int d = 0; d < 3; ++d)
+      if (!(pump && zone && d == ax)) integral_[i + std::size_t(d)] += gain_ * ((d == ax ? target : 0.0) - u[d][c]);
     i += 3;
   });
 }

@@ -33,6 +33,10 @@
 // 1 - alpha/2), settling in ~2/alpha steps (64 on the examples' grids) without overshoot;
 // gamma = alpha/2 overshoots by 4 %. Local (wall) errors, which one step removes almost
 // wholly, settle as fast or faster.
+//
+// Back pressure (FlowSpec::back_pressure): from its start the zone's axial force is
+// -p(t) / L_zone instead, a pump of head p against the forward flow (the in-plane components
+// and the wall keep their control; the zone's axial integral terms are frozen).
 
 #include "flow/flow_spec.hpp"
 #include "flow/tube_section.hpp"
@@ -63,12 +67,14 @@ class FlowForcing {
   double zone_flux(const VectorField& u) const;
 
   double u_max(double t) const;  // centreline target velocity [m/s]
+  double back_pressure(double t) const;  // p(t) of the back-pressure phase [Pa]; 0 before it
+  bool pumping(double t) const { return spec_.back_pressure.active && t >= spec_.back_pressure.start; }
   double kappa() const { return kappa_; }
   double integral_gain() const { return gain_; }
 
  private:
-  // Calls visit(cell, target axial velocity) for every penalised node, always in one order
-  // (the order of integral_'s entries).
+  // Calls visit(cell, target axial velocity, in the zone's tube section) for every penalised
+  // node, always in one order (the order of integral_'s entries).
   template <class Visit> void for_each_penalised(double u_max, Visit&& visit) const;
 
   Grid grid_;
@@ -79,6 +85,7 @@ class FlowForcing {
   double dt_ = 0.0;               // [s]
   double shape_flux_ = 0.0;       // sum_{r<R} (1 - r^2/R^2) h_a h_b [m^2]
   double gain_ = 0.0;             // gamma (0: no integral control)
+  double zone_length_ = 0.0;      // L_zone = zone planes x h [m]
   std::vector<double> integral_;  // b, three components per penalised node [m/s]
 };
 

@@ -39,6 +39,16 @@ struct FlowSpec {
   // carry the pressure gradient that a valve downstream sets up, so that the tube carries F(t)
   // and not F(t) less a slip proportional to dt times that gradient.
   bool integral_control = true;
+  // A back-pressure phase (the rig's systolic pressure across the closed valve, Section
+  // 3.2.1): from `start` on, the zone stops imposing the flow and pushes against it with a
+  // uniform axial force of -p(t) / L_zone, a pump of head p(t) (ramped smoothly over `ramp`),
+  // so the fluid can flow back until the valve closes, and the closed valve then carries p.
+  struct BackPressure {
+    bool active = false;
+    double start = 0.0;  // [s]
+    double value = 0.0;  // p [Pa]
+    double ramp = 0.0;   // [s]
+  } back_pressure;
 };
 
 enum class FlowProbeType {

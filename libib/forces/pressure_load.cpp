@@ -10,9 +10,11 @@
 namespace ib {
 
 double PressureRamp::at(double t) const {
-  if (duration <= 0.0 || t >= duration) return value;
-  if (t <= 0.0) return 0.0;
-  const double tau = t / duration;
+  const double s = t - start;
+  if (s < 0.0) return 0.0;
+  if (duration <= 0.0 || s >= duration) return value;
+  if (s <= 0.0) return 0.0;
+  const double tau = s / duration;
   switch (shape) {
     case RampShape::linear: return value * tau;
     case RampShape::smooth: return value * 0.5 * (1.0 - std::cos(std::numbers::pi * tau));

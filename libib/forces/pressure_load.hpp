@@ -5,7 +5,8 @@
 // shared evenly by its five fibre points (the paper's way, the default) or put on its
 // centre point only (which removes the local bulge of edge midpoints whose fibre family is
 // slack, with the same continuum limit; docs/validation.md compares the two).
-// p(t) rises from 0 to its final value over a ramp time, linearly or smoothly.
+// p(t) is 0 until a start time, then rises to its final value over a ramp time, linearly or
+// smoothly (a closing pressure that acts late in a flow cycle starts late).
 //
 // The load is non-conservative in general (energy() returns 0); its tangent is exact and
 // non-symmetric. Because N3 - N1 = 2 (a3 - b1) and N4 - N2 = 2 (b1 - a1) by Eq. 8, the vector
@@ -29,8 +30,10 @@ struct PressureRamp {
   double value = 0.0;     // final pressure [Pa]
   double duration = 0.0;  // ramp time T [s]; 0 = the full value from t = 0
   RampShape shape = RampShape::linear;
+  double start = 0.0;     // p = 0 before this time [s]; the ramp runs from it
 
   double at(double t) const;  // p(t) [Pa]
+  double full_at() const { return start + duration; }  // when p reaches its value [s]
 };
 
 // One element as the load sees it: global indices {a1, a3, b1, b3, c} and (alpha, beta, gamma).

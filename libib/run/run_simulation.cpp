@@ -296,7 +296,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   if (scene.mode == RunMode::static_ib) {
     settle.active = true;
     settle.tol = scene.static_ib;
-    for (const auto& l : scene.loads) settle.load_time = std::max(settle.load_time, l.ramp);
+    for (const auto& l : scene.loads) settle.load_time = std::max(settle.load_time, l.start + l.ramp);
     // After a resume from a checkpoint between outputs the first interval would be short.
     settle.X_ref = state.X;
     settle.have_ref = !resume_step || *resume_step % scene.time.output_stride == 0;

@@ -22,7 +22,7 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
 
   // The load path: the ramps rise to their final values at the longest ramp time.
   double t_end = 0.0;
-  for (const auto& l : scene.loads) t_end = std::max(t_end, l.ramp);
+  for (const auto& l : scene.loads) t_end = std::max(t_end, l.start + l.ramp);
   if (t_end == 0.0) {
     t_end = 1.0;
     if (!scene.loads.empty())

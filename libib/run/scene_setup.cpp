@@ -67,7 +67,7 @@ SceneSetup setup_scene(const Scene& scene) {
   // A load applies to the named region in every network that has it.
   for (std::size_t l = 0; l < scene.loads.size(); ++l) {
     const auto& load = scene.loads[l];
-    const PressureRamp ramp{load.value, load.ramp, load.ramp_shape};
+    const PressureRamp ramp{load.value, load.ramp, load.ramp_shape, load.start};
     bool found = false;
     for (const auto& p : s.structures) {
       const bool has = std::any_of(p.net.regions.begin(), p.net.regions.end(),

@@ -65,6 +65,13 @@ FlowSpec parse_flow(JsonReader r, const fs::path& base, const Eigen::Vector3d& b
   f.wall = static_cast<WallTreatment>(wall);
   f.penalty = r.number("penalty", f.penalty, 1.0e-6, 1.999);
   f.integral_control = r.boolean("integral_control", f.integral_control);
+  if (auto bp = r.object("back_pressure")) {
+    f.back_pressure.active = true;
+    f.back_pressure.start = bp->number("start", 0.0, 1.0e9);
+    f.back_pressure.value = bp->number("value", -1.0e9, 1.0e9);
+    f.back_pressure.ramp = bp->number("ramp", 0.0, 0.0, 1.0e9);
+    bp->finish();
+  }
   r.finish();
   return f;
 }
@@ -120,7 +127,7 @@ FlowProbeSpec parse_flow_probe(JsonReader r, const std::optional<FlowSpec>& flow
 
 json flow_to_json(const FlowSpec& f) {
   Eigen::Vector3d axis = Eigen::Vector3d::Unit(f.tube.axis);
-  return {{"type", "poiseuille"},
+  json j = {{"type", "poiseuille"},
           {"axis", {axis[0], axis[1], axis[2]}},
           {"centre", {f.tube.centre[0], f.tube.centre[1]}},
           {"radius", f.tube.radius},
@@ -132,6 +139,9 @@ json flow_to_json(const FlowSpec& f) {
           {"wall", to_string(f.wall)},
           {"penalty", f.penalty},
           {"integral_control", f.integral_control}};
+  if (f.back_pressure.active)
+    j["back_pressure"] = {{"start", f.back_pressure.start}, {"value", f.back_pressure.value}, {"ramp", f.back_pressure.ramp}};
+  return j;
 }
 
 json flow_probe_to_json(const FlowProbeSpec& p) {

@@ -207,6 +207,7 @@ LoadSpec parse_load(JsonReader r) {
   l.region = r.string("region");
   l.value = r.number("value", -1.0e9, 1.0e9);
   l.ramp = r.number("ramp", 0.0, 0.0, huge);
+  l.start = r.number("start", 0.0, 0.0, huge);
   l.ramp_shape = enum_choice(r, "ramp_shape", ramp_names, RampShape::linear);
   l.side = enum_choice(r, "side", side_names, PressureSide::along_normal);
   l.distribution = enum_choice(r, "distribution", distribution_names, PressureSplit::even);
@@ -424,6 +425,7 @@ json scene_to_json(const Scene& s) {
                           {"region", l.region},
                           {"value", l.value},
                           {"ramp", l.ramp},
+                          {"start", l.start},
                           {"ramp_shape", to_string(l.ramp_shape)},
                           {"side", to_string(l.side)},
                           {"distribution", to_string(l.distribution)}});

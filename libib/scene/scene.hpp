@@ -105,6 +105,7 @@ struct LoadSpec {
   std::string region;  // region name in the networks
   double value = 0.0;  // final pressure [Pa]
   double ramp = 0.0;   // time to reach `value` [s]; 0 applies it at once
+  double start = 0.0;  // p = 0 before this time [s]; the ramp starts here
   RampShape ramp_shape = RampShape::linear;         // "linear" | "smooth": (1 - cos(pi t/T))/2
   PressureSide side = PressureSide::along_normal;   // "along-normal" | "against-normal" (n_E of Eqs. 7-8)
   PressureSplit distribution = PressureSplit::even; // "even" (five points, the paper) | "centre"

@@ -72,6 +72,20 @@ TEST(FlowForcing, FollowsAVaryingWaveformWithinTwoPercent) {
   std::filesystem::remove(file);
 }
 
+// The forcing plus a porous plug: Darcy drag f = -c u_axis over z in [0.6, 0.7) inside the
+// tube, explicit like the wall, c dt / rho = 0.5.
+BodyForce with_plug(const FlowForcing& forcing, const test::TubeCase& c) {
+  return [&forcing, &c, nodes = plane_nodes(c.grid, c.spec.tube), drag = 0.5 * c.params.density / c.dt](
+             double t, const VectorField& u, double scale, VectorField& f) {
+    forcing.add(t, u, f, scale);
+    for (int k = 0; k < c.grid.n[2]; ++k) {
+      const double z = c.grid.h(2) * k;
+      if (z < 0.6 || z >= 0.7) continue;
+      for (Index o : nodes.inside) f[2][k * nodes.axial_stride + o] -= scale * drag * u[2][k * nodes.axial_stride + o];
+    }
+  };
+}
+
 // A resistance downstream of the zone: a porous plug (Darcy drag f = -c u over z in [0.6,
 // 0.7) inside the tube, explicit like the wall: c dt / rho = 0.5). Without flux control the
 // zone's proportional force holds the plug's pressure drop only with a slip of
@@ -90,16 +104,7 @@ TEST(FlowForcing, FluxControlHoldsTheFlowAgainstAResistance) {
     c.spec.integral_control = control;
     IbIntegrator integ(c.grid, c.params, {});
     FlowForcing forcing(c.grid, c.spec, c.params.density, c.dt);
-    const PlaneNodes nodes = plane_nodes(c.grid, c.spec.tube);
-    const double drag = 0.5 * c.params.density / c.dt;
-    integ.set_body_force([&](double t, const VectorField& u, double scale, VectorField& f) {
-      forcing.add(t, u, f, scale);
-      for (int k = 0; k < c.grid.n[2]; ++k) {
-        const double z = c.grid.h(2) * k;
-        if (z < 0.6 || z >= 0.7) continue;
-        for (Index o : nodes.inside) f[2][k * nodes.axial_stride + o] -= scale * drag * u[2][k * nodes.axial_stride + o];
-      }
-    });
+    integ.set_body_force(with_plug(forcing, c));
     const IbState s = test::run_from_poiseuille(integ, forcing, c, 1000);
     const SectionProbe section(c.grid, c.spec.tube);
     const double zone = forcing.zone_flux(s.u) / Q, down = section.flux(s.u, 0.85) / Q;
@@ -113,6 +118,40 @@ TEST(FlowForcing, FluxControlHoldsTheFlowAgainstAResistance) {
   EXPECT_LT(zone_off, 0.8);  // the slip the control removes (it would pass unnoticed otherwise)
   EXPECT_NEAR(zone_on, 1.0, 1.0e-6);
   EXPECT_GT(down_on, down_off + 0.15);  // and most of it reaches the far side of the plug
+}
+
+// The back-pressure phase: from its start the zone is a pump of head p against the flow. With
+// a porous plug in the loop the flow reverses and settles where the plug's resistance carries
+// the head: the pressure across the zone is then p, less the zone's own small viscous drop.
+TEST(FlowForcing, BackPressurePumpsAgainstTheFlowWithItsHead) {
+  const double Q = 0.05, head = 50.0;  // [m^3/s], [Pa]
+  auto c = tube_case(16, steady(Q));
+  c.spec.zone_length = 0.125;
+  const int before = 300, after = 1500;
+  c.spec.back_pressure = {true, before * c.dt, head, 0.0};
+  IbIntegrator integ(c.grid, c.params, {});
+  FlowForcing forcing(c.grid, c.spec, c.params.density, c.dt);
+  integ.set_body_force(with_plug(forcing, c));
+  IbState s = test::run_from_poiseuille(integ, forcing, c, before);
+  const SectionProbe section(c.grid, c.spec.tube);
+  const double q_before = section.flux(s.u, 0.85) / Q;
+  for (int k = 0; k < after; ++k) {
+    integ.step(s, c.dt);
+    forcing.update(s.t, s.u);
+  }
+  const double q_after = section.flux(s.u, 0.85) / Q;
+  const ScalarField p = integ.pressure(s);
+  // The zone covers z in [0.1875, 0.3125): the pump raises the pressure towards -z.
+  const double dp_zone = section.mean(p, 0.125) - section.mean(p, 0.375);
+  std::printf("  Q / F before the start %.5f, after %.5f (reversed); pressure across the zone %.4f Pa "
+              "(head %.1f Pa); flux at z = 0.45 / 0.85: %.6f\n",
+              q_before, q_after, dp_zone, head, section.flux(s.u, 0.45) / section.flux(s.u, 0.85));
+  EXPECT_NEAR(q_before, 1.0, 1e-2);  // the zone imposed F until then (still settling after 300 steps)
+  EXPECT_LT(q_after, -0.01);
+  EXPECT_NEAR(dp_zone / head, 1.0, 0.05);
+  EXPECT_NEAR(section.flux(s.u, 0.45) / section.flux(s.u, 0.85), 1.0, 1e-3);  // the wall still holds
+  EXPECT_EQ(forcing.back_pressure(0.0), 0.0);
+  EXPECT_EQ(forcing.back_pressure(s.t), head);
 }
 
 // Steady Poiseuille flow: the pressure-drop probe between z = 0.6 and 0.9 against

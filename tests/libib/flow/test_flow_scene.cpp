@@ -87,6 +87,14 @@ TEST_F(FlowSceneTest, ParsesTheFlowBlockAndProbes) {
   off["flow"]["integral_control"] = false;
   EXPECT_FALSE(parse(off).flow->integral_control);
   EXPECT_FALSE(parse(ib::scene_to_json(parse(off))).flow->integral_control);
+  auto bp = scene();
+  bp["flow"]["back_pressure"] = {{"start", 0.35}, {"value", 13332}, {"ramp", 0.02}};
+  const auto b = parse(ib::scene_to_json(parse(bp))).flow->back_pressure;
+  EXPECT_TRUE(b.active);
+  EXPECT_EQ(b.start, 0.35);
+  EXPECT_EQ(b.value, 13332);
+  EXPECT_EQ(b.ramp, 0.02);
+  EXPECT_FALSE(parse(scene()).flow->back_pressure.active);
 }
 
 TEST_F(FlowSceneTest, BadInputNamesTheKey) {
@@ -111,6 +119,12 @@ TEST_F(FlowSceneTest, BadInputNamesTheKey) {
   j = scene();
   j["flow"]["integral_control"] = "yes";
   expect_error(j, {"flow.integral_control"});
+  j = scene();
+  j["flow"]["back_pressure"] = {{"start", 0.35}};
+  expect_error(j, {"flow.back_pressure.value"});
+  j = scene();
+  j["flow"]["back_pressure"] = {{"start", 0.35}, {"value", 1}, {"hold", 1}};
+  expect_error(j, {"flow.back_pressure", "hold"});
   j = scene();
   j.erase("flow");
   expect_error(j, {"probes[1]", "needs the scene's \"flow\" block"});

@@ -118,6 +118,17 @@ TEST(PressureLoad, RampsReachTheFinalValue) {
   EXPECT_NEAR((smooth.at(2.0) - smooth.at(2.0 - 1e-4)) / 1e-4, 0.0, 1.0);
   const ib::PressureRamp step{16e3, 0.0, ib::RampShape::smooth};
   EXPECT_EQ(step.at(0.0), 16e3);
+  // A late start: zero before it, the same ramp shifted after it.
+  const ib::PressureRamp late{16e3, 2.0, ib::RampShape::linear, 0.35};
+  EXPECT_EQ(late.at(0.0), 0.0);
+  EXPECT_EQ(late.at(0.3499), 0.0);
+  EXPECT_EQ(late.at(0.35), 0.0);
+  EXPECT_DOUBLE_EQ(late.at(1.35), 8e3);
+  EXPECT_EQ(late.at(2.35), 16e3);
+  EXPECT_DOUBLE_EQ(late.full_at(), 2.35);
+  const ib::PressureRamp late_step{16e3, 0.0, ib::RampShape::linear, 0.35};
+  EXPECT_EQ(late_step.at(0.34), 0.0);
+  EXPECT_EQ(late_step.at(0.35), 16e3);
 }
 
 TEST(PressureLoad, FollowerTangentMatchesFiniteDifferences) {

@@ -87,7 +87,7 @@ TEST_F(SceneTest, ResolvedSceneReadsBackTheSame) {
   j["initial_velocity"] = {{"type", "taylor-green"}, {"amplitude", 0.1}};
   j["loads"] = json::array({{{"type", "pressure"}, {"region", "leaflet"}, {"value", -16000},
                              {"ramp", 0.5}, {"ramp_shape", "smooth"}, {"side", "against-normal"},
-                             {"distribution", "centre"}}});
+                             {"distribution", "centre"}, {"start", 0.35}}});
   const auto s = parse(j);
   const json echoed = ib::scene_to_json(s);
   const auto again = ib::parse_scene(echoed, dir / "elsewhere" / "run.json");
@@ -97,6 +97,7 @@ TEST_F(SceneTest, ResolvedSceneReadsBackTheSame) {
   EXPECT_EQ(again.loads[0].side, ib::PressureSide::against_normal);
   EXPECT_EQ(again.loads[0].distribution, ib::PressureSplit::centre);
   EXPECT_EQ(again.loads[0].ramp_shape, ib::RampShape::smooth);
+  EXPECT_EQ(again.loads[0].start, 0.35);
   EXPECT_TRUE(again.structures[0].rotation.isApprox(s.structures[0].rotation, 1e-15));
 }
 
