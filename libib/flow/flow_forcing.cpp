@@ -69,8 +69,11 @@ void FlowForcing::add(double t, const VectorField& u, VectorField& f, double sca
   std::size_t i = 0;
   for_each_penalised(u_max(t + 0.5 * dt_), [&](Index c, double target, bool zone) {
     const bool axial_free = pump && zone;  // the pump's axial force replaces the control there
-    for (int d = 0; d < 3; ++d)
-      if (!(axial_free && d == ax)) f[d][c] += k * ((d == ax ? target : 0.0) - u[d][c] + (integral ? integral_[i + std::size_t(d)] : 0.0));
+    for (int d = 0; d < 3; ++d) {
+      if (axial_free && d == ax) continue;
+      const double b = integral ? integral_[i + std::size_t(d)] : 0.0;
+      f[d][c] += k * ((d == ax ? target : 0.0) - u[d][c] + b);
+    }
     if (axial_free) f[ax][c] += head;
     if (integral) i += 3;
   });

@@ -70,7 +70,6 @@ class FlowForcing {
   double back_pressure(double t) const;  // p(t) of the back-pressure phase [Pa]; 0 before it
   bool pumping(double t) const { return spec_.back_pressure.active && t >= spec_.back_pressure.start; }
   double kappa() const { return kappa_; }
-  double integral_gain() const { return gain_; }
 
  private:
   // Calls visit(cell, target axial velocity, in the zone's tube section) for every penalised
