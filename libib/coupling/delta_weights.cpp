@@ -78,7 +78,7 @@ void build_colouring(const Grid& grid, int S, Index N, DeltaWeights& W) {
 }  // namespace
 
 void compute_weights(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd& X,
-                     ThreadPool& pool, DeltaWeights& weights, SpreadStrategy strategy) {
+                     ThreadPool& pool, DeltaWeights& weights, SpreadStrategy strategy, bool for_spreading) {
   if (X.cols() > Index(INT32_MAX)) throw std::invalid_argument("compute_weights: too many points");
   const int S = kernel_support(kernel);
   for (int d = 0; d < 3; ++d)
@@ -93,7 +93,7 @@ void compute_weights(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd
   with_kernel(kernel, [&](auto k) {
     compute_point_weights<decltype(k)>(grid, X, pool, weights);
   });
-  if (pool.size() > 1 && strategy == SpreadStrategy::colouring) {
+  if (pool.size() > 1 && strategy == SpreadStrategy::colouring && for_spreading) {
     build_colouring(grid, S, X.cols(), weights);
   } else {
     weights.order.clear();

@@ -102,15 +102,16 @@ struct IbIntegrator::Impl {
     for (std::size_t q = 0; q < ids.size(); ++q) out.col(Index(q)) = A.col(ids[q]);
   }
 
-  // Weights of the moving points of X.
-  void moving_weights(const Eigen::Matrix3Xd& X, DeltaWeights& w) {
+  // Weights of the moving points of X (with the spreading schedule unless they are only
+  // interpolated with).
+  void moving_weights(const Eigen::Matrix3Xd& X, DeltaWeights& w, bool for_spreading = true) {
     PhaseTimer timer(times.weights);
-    if (all_move()) {
-      compute_weights(grid, params.kernel, X, pool, w);
-    } else {
+    const Eigen::Matrix3Xd* P = &X;
+    if (!all_move()) {
       gather(X, moving, X_gather);
-      compute_weights(grid, params.kernel, X_gather, pool, w);
+      P = &X_gather;
     }
+    compute_weights(grid, params.kernel, *P, pool, w, SpreadStrategy::colouring, for_spreading);
   }
 
   void ensure_fixed_weights(const Eigen::Matrix3Xd& X) {
@@ -231,7 +232,7 @@ void IbIntegrator::step(IbState& s, double dt) {
   if (extrapolate) {
     m.U = s.velocity_prev;
   } else {
-    m.moving_weights(s.X, m.w_moving);
+    m.moving_weights(s.X, m.w_moving, /*for_spreading=*/false);  // recomputed at X^{n+1/2} below
     m.interpolate_moving(s.u, m.w_moving, m.U);
   }
   m.move(s.X, 0.5 * dt, m.U, m.X_half);
