@@ -198,6 +198,9 @@ TEST_F(SceneTest, WrongTypesAndRanges) {
   j["time"]["output_every"] = 1.5e-5;
   expect_error(j, "time.output_every", "whole multiple");
   j = example();
+  j["loads"] = json::array({{{"type", "pressure"}, {"region", "leaflet"}, {"value", 100}, {"start", -0.1}}});
+  expect_error(j, "loads[0].start", "-0.1");
+  j = example();
   j["time"]["checkpoint_every"] = 2.5;
   expect_error(j, "time.checkpoint_every", "integer");
   j = example();
