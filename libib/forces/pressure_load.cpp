@@ -13,7 +13,6 @@ double PressureRamp::at(double t) const {
   const double s = t - start;
   if (s < 0.0) return 0.0;
   if (duration <= 0.0 || s >= duration) return value;
-  if (s <= 0.0) return 0.0;
   const double tau = s / duration;
   switch (shape) {
     case RampShape::linear: return value * tau;
