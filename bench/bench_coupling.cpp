@@ -6,6 +6,7 @@
 
 #include "coupling/delta_weights.hpp"
 #include "coupling/spread_interpolate.hpp"
+#include "grid/field_ops.hpp"
 #include "synthetic_fibre_net.hpp"
 
 #include <benchmark/benchmark.h>
@@ -66,6 +67,44 @@ void BM_interpolate(benchmark::State& state) {
   per_point(state);
 }
 
+// The fused J(X) u of the integrator's X^n (interpolate_at: weights made and used at once),
+// against compute_weights + interpolate above.
+void BM_interpolate_at(benchmark::State& state) {
+  ThreadPool pool(int(state.range(1)));
+  const VectorField u(grid, 1.0);
+  Eigen::Matrix3Xd U;
+  for (auto _ : state) {
+    interpolate_at(grid, KernelType(state.range(0)), net().X, u, pool, U);
+    benchmark::DoNotOptimize(U.data());
+  }
+  per_point(state);
+}
+
+// The midpoint velocity J (a + b) / 2 at 64x32x32 (the paper's grid), two ways, against the
+// number of points: range(0) 0 interpolate_mean (both fields interpolated), 1 the mean
+// formed on the grid (average_in_place) and interpolated once; range(1) points, range(2)
+// threads. The crossover sets IbIntegrator's choice (kMeanOnGridPointsPerNode).
+void BM_midpoint_velocity(benchmark::State& state) {
+  const Grid g({0.064, 0.032, 0.032}, {64, 32, 32});
+  ThreadPool pool(int(state.range(2)));
+  const auto tube = bench::synthetic_tube(state.range(1), g.L[0], g.L[1], g.L[2]);
+  DeltaWeights w;
+  compute_weights(g, KernelType::ib4, tube.X, pool, w);
+  VectorField a(g, 1.0);
+  const VectorField b(g, 2.0);
+  Eigen::Matrix3Xd U;
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      interpolate_mean(w, a, b, pool, U);
+    } else {
+      average_in_place(a, b, pool);
+      interpolate(w, a, pool, U);
+    }
+    benchmark::DoNotOptimize(U.data());
+  }
+  state.counters["points_per_node"] = double(tube.X.cols()) / double(g.size());
+}
+
 void kernel_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"kernel", "threads", "buffers"});  // kernel: 0 ib4, 1 ib3, 2 ib6, 3 bspline4
   for (int k = 0; k < 4; ++k) {
@@ -79,6 +118,12 @@ void kernel_args(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_weights)->Apply(kernel_args);
 BENCHMARK(BM_spread)->Apply(kernel_args);
 BENCHMARK(BM_interpolate)->Apply(kernel_args);
+BENCHMARK(BM_interpolate_at)->Apply(kernel_args);
+BENCHMARK(BM_midpoint_velocity)
+    ->ArgNames({"grid_mean", "points", "threads"})
+    ->ArgsProduct({{0, 1}, {500, 2000, 5000, 10000, 20000, 50000}, {1, 2}})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -1,15 +1,16 @@
-// Whole IB steps (IbIntegrator::step: 2 weight sets and 2 interpolations of the moving
-// points -- 1 and 1 with the extrapolating predictor --, forces, 1 spread, 6 FFTs,
-// convection) on a synthetic fibre net (bench/synthetic_fibre_net.hpp, springs of
-// ib::forces), with the time split into phases, and the step against the sum of its floors:
-// the same FFTs, spread, interpolations, weights and forces each timed alone in the same run
-// (medians of 15 repetitions). Counters are milliseconds per step.
+// Whole IB steps (IbIntegrator::step: forces, 1 weight set, 1 spread, 6 FFTs, convection, the
+// midpoint velocity, and with the interpolating predictor one more interpolation at X^n with
+// its weights made on the fly) on a synthetic fibre net (bench/synthetic_fibre_net.hpp,
+// springs of ib::forces), with the time split into phases, and the step against the sum of
+// its floors: the same FFTs, spread, interpolations, weights and forces each timed alone in
+// the same run (medians of 15 repetitions). Counters are milliseconds per step.
 //
 //   build-<you>/bench/bench_step --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include "coupling/delta_weights.hpp"
 #include "coupling/spread_interpolate.hpp"
 #include "fluid/periodic_fft.hpp"
+#include "grid/field_ops.hpp"
 #include "forces/spring_forces.hpp"
 #include "integrators/ib_integrator.hpp"
 #include "synthetic_fibre_net.hpp"
@@ -84,7 +85,8 @@ Timing median_ms(int reps, F&& f) {
 
 // range(0): case (0: 64x32x32 + 5e3 points, 1: 64x32x32 + 5e4, 2: 128^3 + 5e5, 3: case 1
 // and a fixed wall of 5e4 points, whose weights are computed once, not every step),
-// range(1): threads, range(2): convection, range(3): predictor (0 interpolate, 1 extrapolate)
+// range(1): threads, range(2): convection, range(3): predictor (0 interpolate, 1 extrapolate,
+// 2 previous_weights)
 void BM_step(benchmark::State& state) {
   const Case c = bench_case(state.range(0));
   const Grid& grid = c.grid;
@@ -140,7 +142,22 @@ void BM_step(benchmark::State& state) {
   const Timing weights_floor = median_ms(reps, [&] { compute_weights(grid, params.kernel, X_moving, pool, w); });
   Eigen::Matrix3Xd U, F = Eigen::Matrix3Xd::Zero(3, s.X.cols());
   const Eigen::Matrix3Xd F_fixed = Eigen::Matrix3Xd::Zero(3, wall.cols());
-  const Timing interp_floor = median_ms(reps, [&] { interpolate(w, u, pool, U); });
+  // The step's interpolations: at X^n with the weights made on the fly (interpolating
+  // predictor), and the midpoint velocity J (u^n + u^{n+1}) / 2 at X^{n+1/2}: with J u^{n+1}
+  // as well (previous-weights predictor), or else the cheaper of the two ways the integrator
+  // chooses between (both fields interpolated, or the mean formed on the grid).
+  VectorField v(grid, 2e-3);
+  Eigen::Matrix3Xd Ub;
+  const Timing interp_at_floor = median_ms(reps, [&] { interpolate_at(grid, params.kernel, X_moving, u, pool, U); });
+  const Timing mean_points = median_ms(reps, [&] {
+    interpolate_mean(w, u, v, pool, U, params.predictor == Predictor::previous_weights ? &Ub : nullptr);
+  });
+  const Timing mean_grid = median_ms(reps, [&] {
+    average_in_place(v, u, pool);
+    interpolate(w, v, pool, U);
+  });
+  const Timing interp_floor =
+      params.predictor == Predictor::previous_weights || mean_points.wall < mean_grid.wall ? mean_points : mean_grid;
   std::vector<VectorField> scratch;
   const Timing spread_floor = median_ms(reps, [&] {
     spread(w, U, grid, pool, f, scratch);
@@ -150,16 +167,17 @@ void BM_step(benchmark::State& state) {
     F.setZero();
     springs.add_forces(s.X, 0.0, F);
   });
-  // The step does 2 (extrapolating predictor: 1) weight sets and interpolations, 1 spread,
-  // 3+3 FFTs, the forces once.
+  // The step does 1 weight set (at X^{n+1/2}), the midpoint velocity with it, 1 spread, 3+3
+  // FFTs, the forces once, and with the interpolating predictor 1 interpolate_at (at X^n).
   auto sum = [&](double Timing::*m) {
-    return fft_floor.*m + interpolations * (weights_floor.*m + interp_floor.*m) + spread_floor.*m +
-           forces_floor.*m;
+    return fft_floor.*m + weights_floor.*m + interp_floor.*m + (interpolations - 1) * interp_at_floor.*m +
+           spread_floor.*m + forces_floor.*m;
   };
   state.counters["floor_fft"] = fft_floor.wall;
   state.counters["floor_spread"] = spread_floor.wall;
   state.counters["floor_interp"] = interp_floor.wall;
   state.counters["floor_weights"] = weights_floor.wall;
+  state.counters["floor_interp_at"] = interp_at_floor.wall;
   state.counters["floor_forces"] = forces_floor.wall;
   state.counters["floor_sum"] = sum(&Timing::wall);
   state.counters["floor_sum_cpu"] = sum(&Timing::cpu);
@@ -169,12 +187,14 @@ void BM_step(benchmark::State& state) {
   state.counters["cpu_floor_spread"] = spread_floor.cpu;
   state.counters["cpu_floor_interp"] = interp_floor.cpu;
   state.counters["cpu_floor_weights"] = weights_floor.cpu;
+  state.counters["cpu_floor_interp_at"] = interp_at_floor.cpu;
   state.counters["cpu_floor_forces"] = forces_floor.cpu;
 }
 BENCHMARK(BM_step)
-    ->ArgNames({"case", "threads", "convection", "extrapolate"})
-    ->Args({0, 1, 1, 0})->Args({0, 2, 1, 0})
+    ->ArgNames({"case", "threads", "convection", "predictor"})
+    ->Args({0, 1, 1, 0})->Args({0, 2, 1, 0})->Args({0, 1, 1, 2})->Args({0, 2, 1, 2})
     ->Args({1, 1, 1, 0})->Args({1, 2, 1, 0})->Args({1, 1, 0, 0})->Args({1, 1, 1, 1})->Args({1, 2, 1, 1})
+    ->Args({1, 1, 1, 2})->Args({1, 2, 1, 2})
     ->Args({3, 1, 1, 0})
     ->Args({2, 1, 1, 0})->Args({2, 2, 1, 0})
     ->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -5,6 +5,7 @@
 add_library(ib_core
   grid/grid.cpp
   grid/thread_pool.cpp
+  grid/field_ops.cpp
   kernels/kernel_type.cpp
   coupling/delta_weights.cpp
   coupling/spread_interpolate.cpp

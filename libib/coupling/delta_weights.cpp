@@ -1,6 +1,6 @@
 #include "coupling/delta_weights.hpp"
 
-#include "kernels/delta_kernels.hpp"
+#include "coupling/point_weights.hpp"
 
 #include <fmt/format.h>
 
@@ -17,34 +17,16 @@ template <class Kernel>
 void compute_point_weights(const Grid& grid, const Eigen::Matrix3Xd& X, ThreadPool& pool,
                            DeltaWeights& W) {
   constexpr int S = Kernel::support;
-  constexpr int offset = kernel_offset<Kernel>();
   const Index N = X.cols();
   W.w.resize(std::size_t(3 * S * N));
   W.idx.resize(std::size_t(3 * S * N));
-  const double inv_h[3] = {1.0 / grid.h(0), 1.0 / grid.h(1), 1.0 / grid.h(2)};
-  const std::int32_t stride[3] = {1, grid.n[0], grid.n[0] * grid.n[1]};
+  const detail::AxisMap axes(grid);
   std::atomic<bool> finite{true};
   pool.parallel_for(N, [&](Index begin, Index end, int) {
-    for (Index p = begin; p < end; ++p) {
-      double* w = W.w.data() + 3 * S * p;
-      std::int32_t* idx = W.idx.data() + 3 * S * p;
-      for (int d = 0; d < 3; ++d) {
-        const double s = X(d, p) * inv_h[d];  // position in grid units
-        if (!(std::abs(s) < 1.0e9)) {  // also catches NaN
-          finite.store(false, std::memory_order_relaxed);
-          continue;
-        }
-        const int first = Kernel::first_node(s);
-        Kernel::weights(s - first - offset, w + S * d);
-        const int n = grid.n[std::size_t(d)];
-        int i = first;  // wrapped into [0, n); the division only for points outside the box
-        if (i < 0 || i >= n) {
-          i %= n;
-          if (i < 0) i += n;
-        }
-        for (int a = 0; a < S; ++a, i = (i + 1 == n) ? 0 : i + 1) idx[S * d + a] = i * stride[d];
-      }
-    }
+    for (Index p = begin; p < end; ++p)
+      if (!detail::point_weights<Kernel>(axes, X.col(p).data(), W.w.data() + 3 * S * p,
+                                         W.idx.data() + 3 * S * p))
+        finite.store(false, std::memory_order_relaxed);
   });
   if (!finite.load())
     throw std::runtime_error("compute_weights: a point position is not finite (or absurdly far away)");
@@ -77,15 +59,19 @@ void build_colouring(const Grid& grid, int S, Index N, DeltaWeights& W) {
 
 }  // namespace
 
+void detail::check_kernel_fits(const Grid& grid, KernelType kernel, const char* who) {
+  const int S = kernel_support(kernel);
+  for (int d = 0; d < 3; ++d)
+    if (grid.n[std::size_t(d)] < S)
+      throw std::invalid_argument(fmt::format("{}: the {} kernel needs >= {} nodes per axis, axis {} has {}",
+                                              who, to_string(kernel), S, d, grid.n[std::size_t(d)]));
+}
+
 void compute_weights(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd& X,
                      ThreadPool& pool, DeltaWeights& weights, SpreadStrategy strategy, bool for_spreading) {
   if (X.cols() > Index(INT32_MAX)) throw std::invalid_argument("compute_weights: too many points");
   const int S = kernel_support(kernel);
-  for (int d = 0; d < 3; ++d)
-    if (grid.n[std::size_t(d)] < S)
-      throw std::invalid_argument(fmt::format(
-          "compute_weights: the {} kernel needs >= {} nodes per axis, axis {} has {}",
-          to_string(kernel), S, d, grid.n[std::size_t(d)]));
+  detail::check_kernel_fits(grid, kernel, "compute_weights");
   weights.kernel = kernel;
   weights.support = S;
   weights.num_points = X.cols();

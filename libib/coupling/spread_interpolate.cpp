@@ -1,8 +1,11 @@
 #include "coupling/spread_interpolate.hpp"
 
+#include "coupling/point_weights.hpp"
 #include "kernels/delta_kernels.hpp"
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <stdexcept>
 
 namespace ib {
@@ -73,10 +76,11 @@ void spread_point(const double* w, const std::int32_t* idx, const double (&F)[3]
 }
 
 // Interpolation at the points [begin, end): out is NC x #points, or with Mean (q holds two
-// fields of NC/2 components each) NC/2 x #points of the mean of the two fields.
+// fields of NC/2 components each) NC/2 x #points of the mean of the two fields, and then,
+// when out_second is not null, the second field alone into it (NC/2 x #points).
 template <class Kernel, int NC, bool Mean = false>
 void interpolate_points(const DeltaWeights& W, const std::array<const double*, NC>& q,
-                        Index begin, Index end, double* out) {
+                        Index begin, Index end, double* out, double* out_second = nullptr) {
   constexpr int S = Kernel::support;
   constexpr int NO = Mean ? NC / 2 : NC;
   for (Index p = begin; p < end; ++p) {
@@ -86,6 +90,9 @@ void interpolate_points(const DeltaWeights& W, const std::array<const double*, N
     if (contiguous_x<S>(idx)) interpolate_point<S, NC, true>(w, idx, q, value);
     else interpolate_point<S, NC, false>(w, idx, q, value);
     for (int m = 0; m < NO; ++m) out[NO * p + m] = Mean ? 0.5 * (value[m] + value[m + NO]) : value[m];
+    if constexpr (Mean)
+      if (out_second)
+        for (int m = 0; m < NO; ++m) out_second[NO * p + m] = value[m + NO];
   }
 }
 
@@ -107,10 +114,47 @@ void spread_points(const DeltaWeights& W, const double* F, const std::int32_t* o
 
 template <class Kernel, int NC, bool Mean = false>
 void interpolate_all(const DeltaWeights& W, const std::array<const double*, NC>& q,
-                     ThreadPool& pool, double* out) {
+                     ThreadPool& pool, double* out, double* out_second = nullptr) {
   pool.parallel_for(W.num_points, [&](Index begin, Index end, int) {
-    interpolate_points<Kernel, NC, Mean>(W, q, begin, end, out);
+    interpolate_points<Kernel, NC, Mean>(W, q, begin, end, out, out_second);
   });
+}
+
+// Interpolation at the points X with the weights made for a block of points at a time in
+// a small buffer that stays in L1 and used at once: what a DeltaWeights would store (3 S
+// weights and offsets per point) never goes out to memory. Blocks rather than one point at
+// a time: with the weights of each point made just before its loads, the loads wait for
+// the kernel arithmetic and the step is slower than the two passes (42 vs 33 ns per point,
+// docs/benchmarks.md).
+template <class Kernel, int NC>
+void interpolate_at_all(const Grid& grid, const Eigen::Matrix3Xd& X, const std::array<const double*, NC>& q,
+                        ThreadPool& pool, double* out) {
+  constexpr int S = Kernel::support;
+  constexpr Index block = 64;
+  const detail::AxisMap axes(grid);
+  std::atomic<bool> finite{true};
+  pool.parallel_for(X.cols(), [&](Index begin, Index end, int) {
+    double w[block * 3 * S];
+    std::int32_t idx[block * 3 * S];
+    for (Index b0 = begin; b0 < end; b0 += block) {
+      const Index n = std::min(block, end - b0);
+      bool ok = true;
+      for (Index p = 0; p < n; ++p)
+        ok &= detail::point_weights<Kernel>(axes, X.col(b0 + p).data(), w + 3 * S * p, idx + 3 * S * p);
+      if (!ok) {
+        finite.store(false, std::memory_order_relaxed);
+        continue;
+      }
+      for (Index p = 0; p < n; ++p) {
+        const double* wp = w + 3 * S * p;
+        const std::int32_t* ip = idx + 3 * S * p;
+        if (contiguous_x<S>(ip)) interpolate_point<S, NC, true>(wp, ip, q, out + NC * (b0 + p));
+        else interpolate_point<S, NC, false>(wp, ip, q, out + NC * (b0 + p));
+      }
+    }
+  });
+  if (!finite.load())
+    throw std::runtime_error("interpolate_at: a point position is not finite (or absurdly far away)");
 }
 
 template <class Kernel>
@@ -169,12 +213,13 @@ void interpolate(const DeltaWeights& weights, const VectorField& u, ThreadPool& 
 }
 
 void interpolate_mean(const DeltaWeights& weights, const VectorField& a, const VectorField& b,
-                      ThreadPool& pool, Eigen::Matrix3Xd& U) {
+                      ThreadPool& pool, Eigen::Matrix3Xd& U, Eigen::Matrix3Xd* Ub) {
   U.resize(3, weights.num_points);
+  if (Ub) Ub->resize(3, weights.num_points);
   with_kernel(weights.kernel, [&](auto k) {
     interpolate_all<decltype(k), 6, true>(
         weights, {a[0].data(), a[1].data(), a[2].data(), b[0].data(), b[1].data(), b[2].data()}, pool,
-        U.data());
+        U.data(), Ub ? Ub->data() : nullptr);
   });
 }
 
@@ -183,6 +228,24 @@ void interpolate(const DeltaWeights& weights, const ScalarField& q, ThreadPool& 
   s.resize(weights.num_points);
   with_kernel(weights.kernel, [&](auto k) {
     interpolate_all<decltype(k), 1>(weights, {q.data()}, pool, s.data());
+  });
+}
+
+void interpolate_at(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd& X, const VectorField& u,
+                    ThreadPool& pool, Eigen::Matrix3Xd& U) {
+  detail::check_kernel_fits(grid, kernel, "interpolate_at");
+  U.resize(3, X.cols());
+  with_kernel(kernel, [&](auto k) {
+    interpolate_at_all<decltype(k), 3>(grid, X, {u[0].data(), u[1].data(), u[2].data()}, pool, U.data());
+  });
+}
+
+void interpolate_at(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd& X, const ScalarField& q,
+                    ThreadPool& pool, Eigen::VectorXd& s) {
+  detail::check_kernel_fits(grid, kernel, "interpolate_at");
+  s.resize(X.cols());
+  with_kernel(kernel, [&](auto k) {
+    interpolate_at_all<decltype(k), 1>(grid, X, {q.data()}, pool, s.data());
   });
 }
 

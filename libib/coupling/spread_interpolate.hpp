@@ -20,12 +20,22 @@ namespace ib {
 void interpolate(const DeltaWeights& weights, const VectorField& u, ThreadPool& pool,
                  Eigen::Matrix3Xd& U);
 // U = J (a + b) / 2 without forming a + b on the grid (one pass over the points instead of
-// one over the grid: the midpoint velocity of the IB step).
+// one over the grid: the midpoint velocity of the IB step), and J b into Ub when given
+// (free: both fields are interpolated anyway).
 void interpolate_mean(const DeltaWeights& weights, const VectorField& a, const VectorField& b,
-                      ThreadPool& pool, Eigen::Matrix3Xd& U);
+                      ThreadPool& pool, Eigen::Matrix3Xd& U, Eigen::Matrix3Xd* Ub = nullptr);
 // s (#points) = J q.
 void interpolate(const DeltaWeights& weights, const ScalarField& q, ThreadPool& pool,
                  Eigen::VectorXd& s);
+
+// The same interpolations at the points X (3 x #points [m]) without a DeltaWeights: each
+// point's weights are made and used at once (the integrator's J(X^n) u^n, probes). Cheaper
+// than compute_weights + interpolate when the weights are used once (docs/benchmarks.md);
+// the result is bit-identical to theirs. Throws on non-finite positions.
+void interpolate_at(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd& X, const VectorField& u,
+                    ThreadPool& pool, Eigen::Matrix3Xd& U);
+void interpolate_at(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd& X, const ScalarField& q,
+                    ThreadPool& pool, Eigen::VectorXd& s);
 
 // f += S F for the forces F (3 x #points) [N] at the points of `weights`.
 // scratch: per-thread grids for SpreadStrategy::buffers (resized as needed; unused

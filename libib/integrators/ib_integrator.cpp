@@ -2,6 +2,7 @@
 
 #include "coupling/delta_weights.hpp"
 #include "coupling/spread_interpolate.hpp"
+#include "grid/field_ops.hpp"
 #include "fluid/navier_stokes_fft.hpp"
 #include "grid/thread_pool.hpp"
 
@@ -45,6 +46,12 @@ IbState make_state(const Grid& grid, Eigen::Matrix3Xd X) {
   return s;
 }
 
+// Above this many moving points per grid node the step forms the midpoint velocity on the
+// grid (see Impl::mean_on_grid). Measured crossovers at 64x32x32 (bench_coupling
+// BM_midpoint_velocity, 2026-12-20): 0.03 on one thread, 0.15-0.3 on two, where the grid
+// pass scales worse than the point loop.
+constexpr double kMeanOnGridPointsPerNode[2] = {0.03, 0.2};  // one thread, more
+
 struct IbIntegrator::Impl {
   Grid grid;
   IbParams params;
@@ -80,6 +87,15 @@ struct IbIntegrator::Impl {
   }
 
   bool all_move() const { return fixed.empty(); }
+
+  // The midpoint velocity J (u^n + u^{n+1}) / 2 costs either a second interpolation per
+  // point (interpolate_mean) or one pass over the grid (average_in_place) and a plain
+  // interpolation; the grid pass wins above kMeanOnGridPointsPerNode moving points per grid
+  // node (bench_coupling BM_midpoint_velocity, docs/benchmarks.md).
+  bool mean_on_grid() const {
+    const double moving_points = double(all_move() ? split_points : Index(moving.size()));
+    return moving_points > kMeanOnGridPointsPerNode[pool.size() > 1] * double(grid.size());
+  }
   bool holds_fixed() const { return params.direct_forcing && !fixed.empty(); }
 
   void prepare_split(const Eigen::Matrix3Xd& X) {
@@ -102,16 +118,15 @@ struct IbIntegrator::Impl {
     for (std::size_t q = 0; q < ids.size(); ++q) out.col(Index(q)) = A.col(ids[q]);
   }
 
-  // Weights of the moving points of X (with the spreading schedule unless they are only
-  // interpolated with).
-  void moving_weights(const Eigen::Matrix3Xd& X, DeltaWeights& w, bool for_spreading = true) {
+  // Weights of the moving points of X, with the spreading schedule.
+  void moving_weights(const Eigen::Matrix3Xd& X, DeltaWeights& w) {
     PhaseTimer timer(times.weights);
     const Eigen::Matrix3Xd* P = &X;
     if (!all_move()) {
       gather(X, moving, X_gather);
       P = &X_gather;
     }
-    compute_weights(grid, params.kernel, *P, pool, w, SpreadStrategy::colouring, for_spreading);
+    compute_weights(grid, params.kernel, *P, pool, w);
   }
 
   void ensure_fixed_weights(const Eigen::Matrix3Xd& X) {
@@ -165,10 +180,16 @@ struct IbIntegrator::Impl {
     times.direct_forcing += seconds_since(start) - (fluid.fft_seconds() - fft_before);
   }
 
-  // U = J u at the moving points (3 x #moving).
-  void interpolate_moving(const VectorField& u, const DeltaWeights& w, Eigen::Matrix3Xd& out) {
+  // U = J(X) u at the moving points of X (3 x #moving), the weights made and used at once
+  // (interpolate_at: they are needed for nothing else). Timed as interpolation.
+  void interpolate_moving(const Eigen::Matrix3Xd& X, const VectorField& u, Eigen::Matrix3Xd& out) {
     PhaseTimer timer(times.interpolate);
-    ib::interpolate(w, u, pool, out);
+    const Eigen::Matrix3Xd* P = &X;
+    if (!all_move()) {
+      gather(X, moving, X_gather);
+      P = &X_gather;
+    }
+    interpolate_at(grid, params.kernel, *P, u, pool, out);
   }
 
   // X_out = X + c U on the moving points (fixed points keep X).
@@ -226,14 +247,15 @@ void IbIntegrator::step(IbState& s, double dt) {
   m.prepare_split(s.X);
   m.ensure_fixed_weights(s.X);
 
-  // U^n = J(X^n) u^n (or U^{n-1/2});  X^{n+1/2} = X^n + dt/2 U^n
-  const bool extrapolate = m.params.predictor == Predictor::extrapolate &&
-                           s.velocity_prev.cols() == Index(m.all_move() ? s.X.cols() : Index(m.moving.size()));
-  if (extrapolate) {
+  // U^n = J(X^n) u^n (or U^{n-1/2}, or J(X^{n-1/2}) u^n);  X^{n+1/2} = X^n + dt/2 U^n.
+  // The first step, and one whose stored velocity does not fit, interpolates.
+  const Predictor predictor = m.params.predictor;
+  const bool stored = predictor != Predictor::interpolate &&
+                      s.velocity_prev.cols() == Index(m.all_move() ? s.X.cols() : Index(m.moving.size()));
+  if (stored) {
     m.U = s.velocity_prev;
   } else {
-    m.moving_weights(s.X, m.w_moving, /*for_spreading=*/false);  // recomputed at X^{n+1/2} below
-    m.interpolate_moving(s.u, m.w_moving, m.U);
+    m.interpolate_moving(s.X, s.u, m.U);
   }
   m.move(s.X, 0.5 * dt, m.U, m.X_half);
 
@@ -248,17 +270,23 @@ void IbIntegrator::step(IbState& s, double dt) {
   m.fluid.finish_step(dt, m.u_next);
   if (m.holds_fixed()) m.hold_fixed_points(dt);
 
-  // X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1}) / 2, the mean interpolated from both
-  // fields at the points rather than formed on the whole grid (one grid pass fewer)
-  std::swap(s.u, m.u_next);  // s.u = u^{n+1}, u_next = u^n
+  // X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1}) / 2
+  std::swap(s.u, m.u_next);  // s.u = u^{n+1}, u_next = u^n (free after this)
   {
     PhaseTimer timer(m.times.interpolate);
-    ib::interpolate_mean(m.w_moving, m.u_next, s.u, m.pool, m.U);
+    if (predictor == Predictor::previous_weights) {  // and J(X^{n+1/2}) u^{n+1} for the next step
+      ib::interpolate_mean(m.w_moving, m.u_next, s.u, m.pool, m.U, &s.velocity_prev);
+    } else if (m.mean_on_grid()) {
+      average_in_place(m.u_next, s.u, m.pool);
+      ib::interpolate(m.w_moving, m.u_next, m.pool, m.U);
+    } else {
+      ib::interpolate_mean(m.w_moving, m.u_next, s.u, m.pool, m.U);
+    }
   }
   m.move(s.X, dt, m.U, m.X_half);
   std::swap(s.X, m.X_half);
 
-  if (m.params.predictor == Predictor::extrapolate) s.velocity_prev = m.U;
+  if (predictor == Predictor::extrapolate) s.velocity_prev = m.U;
   if (m.params.convection) std::swap(s.convection_prev, m.N);
   s.t += dt;
   ++s.step;
@@ -305,18 +333,14 @@ double IbIntegrator::max_fixed_point_speed(const IbState& s) {
 const Eigen::Matrix3Xd& IbIntegrator::fixed_point_forces() const { return impl_->F_fixed; }
 
 Eigen::VectorXd IbIntegrator::interpolate(const ScalarField& field, const Eigen::Matrix3Xd& at) {
-  DeltaWeights w;
-  compute_weights(impl_->grid, impl_->params.kernel, at, impl_->pool, w);
   Eigen::VectorXd out;
-  ib::interpolate(w, field, impl_->pool, out);
+  interpolate_at(impl_->grid, impl_->params.kernel, at, field, impl_->pool, out);
   return out;
 }
 
 Eigen::Matrix3Xd IbIntegrator::interpolate(const VectorField& field, const Eigen::Matrix3Xd& at) {
-  DeltaWeights w;
-  compute_weights(impl_->grid, impl_->params.kernel, at, impl_->pool, w);
   Eigen::Matrix3Xd out;
-  ib::interpolate(w, field, impl_->pool, out);
+  interpolate_at(impl_->grid, impl_->params.kernel, at, field, impl_->pool, out);
   return out;
 }
 

@@ -33,11 +33,17 @@
 namespace ib {
 
 // Where the forces of a step are evaluated, X^{n+1/2} = X^n + dt/2 U:
-//   interpolate  U = J(X^n) u^n (Peskin's midpoint predictor; the default)
+//   interpolate  U = J(X^n) u^n (Peskin's midpoint predictor)
 //   extrapolate  U = U^{n-1/2}, the velocity the points moved with in the previous step,
 //                i.e. X^{n+1/2} = (3 X^n - X^{n-1}) / 2: also second order, and saves one
 //                weight computation and one interpolation per step (docs/numerics.md).
-enum class Predictor { interpolate, extrapolate };
+//   previous_weights  U = J(X^{n-1/2}) u^n (the default): the current velocity interpolated
+//                with the previous step's weights (at X^{n-1/2}), in the same pass as that
+//                step's midpoint velocity. X^{n+1/2} is then off by O(dt^2), which keeps
+//                the scheme second order; it saves the interpolation at X^n (a pass over
+//                the points) and, unlike extrapolate, uses the fluid's current velocity: its
+//                stable dt is the interpolating predictor's (docs/stability.md).
+enum class Predictor { interpolate, extrapolate, previous_weights };
 
 struct IbParams {
   double density = 1000.0;    // rho [kg/m^3]
@@ -46,7 +52,7 @@ struct IbParams {
   KernelType kernel = KernelType::ib4;
   int threads = 1;            // worker threads (1 = everything on the calling thread)
   FftPlanning fft_planning = FftPlanning::measure;
-  Predictor predictor = Predictor::interpolate;
+  Predictor predictor = Predictor::previous_weights;
   // Points whose positions never change (e.g. fixed wall points). They are not advected,
   // and their delta weights are computed once.
   std::vector<Index> fixed_points;
@@ -80,8 +86,9 @@ struct IbState {
   // Empty (size 0) before the first step and when convection is off; the first step then
   // uses N(u^{-1}) := N(u^0).
   VectorField convection_prev;
-  // Predictor::extrapolate only: U^{n-1/2} of the moving points (3 x #moving, in point
-  // order, fixed points left out) [m/s]; empty before the first step and otherwise.
+  // The predictor's velocity of the moving points (3 x #moving, in point order, fixed
+  // points left out) [m/s]: Predictor::extrapolate U^{n-1/2}, Predictor::previous_weights
+  // J(X^{n-1/2}) u^n; empty before the first step and with Predictor::interpolate.
   Eigen::Matrix3Xd velocity_prev;
 };
 

@@ -30,7 +30,7 @@ const std::vector<std::string> mode_names = {"dynamic", "static", "static-ib"};
 const std::vector<std::string> contact_law_names = {"linear", "smooth"};    // ContactLaw's order
 const std::vector<std::string> static_method_names = {"newton", "ptc"};    // StaticSpec::Method's order
 const std::vector<std::string> hold_names = {"none", "tethered", "all"};  // Hold's order
-const std::vector<std::string> predictor_names = {"interpolate", "extrapolate"};  // Predictor's order
+const std::vector<std::string> predictor_names = {"interpolate", "extrapolate", "previous_weights"};  // Predictor's order
 const std::vector<std::string> kernel_names = {"ib4", "ib3", "ib6", "bspline4"};  // KernelType's order
 const std::vector<std::string> probe_names = {"pressure", "velocity"};
 const std::vector<std::string> initial_names = {"zero", "taylor-green"};
@@ -297,7 +297,7 @@ Scene parse_scene(const json& j, const fs::path& file) {
                "points are held by direct forcing of the fluid, so \"hold\" needs mode \"dynamic\" or "
                "\"static-ib\" (mode \"static\" keeps the tethers)");
   scene.hold_iterations = int(r.integer("hold_iterations", scene.hold_iterations, 1, 100));
-  scene.predictor = enum_choice(r, "predictor", predictor_names, Predictor::interpolate);
+  scene.predictor = enum_choice(r, "predictor", predictor_names, Predictor::previous_weights);
   if (scene.mode != RunMode::dynamic && scene.structures.empty())
     r.fail("structures", fmt::format("mode \"{}\" needs at least one structure", to_string(scene.mode)));
 

@@ -169,10 +169,11 @@ struct Scene {
   StaticIbSpec static_ib;
   std::optional<FlowSpec> flow;           // the flow block (scene/flow_scene.hpp)
   std::vector<FlowProbeSpec> flow_probes;  // probes of type pressure_drop, flow_rate, orifice_area, displacement
-  // Where a step's forces are evaluated (IbParams::predictor): "interpolate" (Peskin's
-  // midpoint rule, the default) or "extrapolate" (from the last step's velocity: one weight
-  // set and one interpolation per step fewer).
-  Predictor predictor = Predictor::interpolate;
+  // Where a step's forces are evaluated (IbParams::predictor): "previous_weights" (the
+  // current velocity at the last step's weights, the default), "interpolate" (Peskin's
+  // midpoint rule: one interpolation per step more) or "extrapolate" (from the last step's
+  // velocity: one weight set and one interpolation fewer, but a 0.29x stable dt).
+  Predictor predictor = Predictor::previous_weights;
   int hold_iterations = 2;  // direct-forcing corrections per step (IbParams::direct_forcing_iterations)
 
   bool needs_fluid() const { return mode != RunMode::statics; }

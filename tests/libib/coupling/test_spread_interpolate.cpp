@@ -126,13 +126,45 @@ TEST(SpreadInterpolate, InterpolateMeanIsTheInterpolatedMean) {
     const Eigen::Matrix3Xd X = random_points(500, 13);
     DeltaWeights w;
     compute_weights(grid, k, X, pool, w);
-    Eigen::Matrix3Xd U_ref, U;
+    Eigen::Matrix3Xd U_ref, U, Jb_ref, Jb;
     interpolate(w, mean, pool, U_ref);
-    interpolate_mean(w, a, b, pool, U);
+    interpolate(w, b, pool, Jb_ref);
+    interpolate_mean(w, a, b, pool, U, &Jb);
     const double err = (U - U_ref).cwiseAbs().maxCoeff();
     fmt::print("{:>8}: max |J (a+b)/2 - interpolate_mean(a, b)| = {:.1e}\n", to_string(k), err);
     EXPECT_LT(err, 1e-14);
+    EXPECT_TRUE(Jb == Jb_ref);  // the same sums in the same order
   }
+}
+
+// interpolate_at (weights made on the fly) gives what compute_weights + interpolate give, bit
+// for bit, and refuses a non-finite position and a grid too small for the kernel.
+TEST(SpreadInterpolate, InterpolateAtMatchesStoredWeights) {
+  const VectorField u = random_field(21);
+  const ScalarField q = random_field(22)[1];
+  for (int threads : {1, 2})
+    for (KernelType k : all_kernels) {
+      ThreadPool pool(threads);
+      const Eigen::Matrix3Xd X = random_points(777, 23);  // not a multiple of the block size
+      DeltaWeights w;
+      compute_weights(grid, k, X, pool, w);
+      Eigen::Matrix3Xd U_ref, U;
+      Eigen::VectorXd s_ref, s;
+      interpolate(w, u, pool, U_ref);
+      interpolate(w, q, pool, s_ref);
+      interpolate_at(grid, k, X, u, pool, U);
+      interpolate_at(grid, k, X, q, pool, s);
+      EXPECT_TRUE(U == U_ref) << to_string(k) << ", " << threads << " threads";
+      EXPECT_TRUE(s == s_ref) << to_string(k) << ", " << threads << " threads";
+      Eigen::Matrix3Xd bad = X;
+      bad(1, 400) = std::nan("");
+      EXPECT_THROW(interpolate_at(grid, k, bad, u, pool, U), std::runtime_error);
+    }
+  ThreadPool pool(1);
+  const Grid tiny({1.0, 1.0, 1.0}, {8, 8, 3});
+  Eigen::Matrix3Xd U;
+  EXPECT_THROW(interpolate_at(tiny, KernelType::ib4, Eigen::Matrix3Xd::Zero(3, 1), VectorField(tiny), pool, U),
+               std::invalid_argument);
 }
 
 TEST(SpreadInterpolate, PositionsWrapPeriodically) {

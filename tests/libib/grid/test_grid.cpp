@@ -1,6 +1,7 @@
-// The grid's geometry and layout, field storage and the thread pool.
+// The grid's geometry and layout, field storage, field operations and the thread pool.
 
 #include "grid/field.hpp"
+#include "grid/field_ops.hpp"
 #include "grid/grid.hpp"
 #include "grid/thread_pool.hpp"
 
@@ -65,6 +66,25 @@ TEST(ThreadPool, RunsEveryTaskOnceForAnyThreadCount) {
     }
   }
   EXPECT_THROW(ThreadPool(0), std::invalid_argument);
+}
+
+// average_in_place is the node-wise mean on any thread count, and refuses fields of
+// different sizes.
+TEST(FieldOps, AverageInPlaceIsTheNodeMean) {
+  const Grid g({1.0, 1.0, 1.0}, {5, 3, 4});
+  for (int threads : {1, 2}) {
+    ThreadPool pool(threads);
+    VectorField a(g), b(g);
+    for (int d = 0; d < 3; ++d)
+      for (Index c = 0; c < g.size(); ++c) {
+        a[d][c] = double(c) + 0.25 * d;
+        b[d][c] = 3.0 - double(c);
+      }
+    average_in_place(a, b, pool);
+    for (int d = 0; d < 3; ++d)
+      for (Index c = 0; c < g.size(); ++c) EXPECT_EQ(a[d][c], 1.5 + 0.125 * d);
+    EXPECT_THROW(average_in_place(a, VectorField(Grid({1.0, 1.0, 1.0}, {2, 2, 2})), pool), std::invalid_argument);
+  }
 }
 
 }  // namespace

@@ -180,7 +180,7 @@ TEST(IbIntegrator, BodyForceAddsMomentum) {
 // Self-convergence in dt of the ring's positions at T (Peskin's midpoint rule + CN/AB2),
 // with either predictor.
 TEST(IbIntegrator, CoupledProblemIsSecondOrderInTime) {
-  for (Predictor predictor : {Predictor::interpolate, Predictor::extrapolate})
+  for (Predictor predictor : {Predictor::interpolate, Predictor::extrapolate, Predictor::previous_weights})
     for (bool convection : {false, true}) {
       auto [X0, springs] = ring(64, 1.0);
       PairSprings model(springs);
@@ -197,7 +197,10 @@ TEST(IbIntegrator, CoupledProblemIsSecondOrderInTime) {
       const Eigen::Matrix3Xd ref = run(640);
       fmt::print("elastic ring, {} predictor, convection {}: |X(T) - X_ref(T)|_max (ref: 640 steps), "
                  "max displacement {:.3e} m\n",
-                 predictor == Predictor::interpolate ? "interpolating" : "extrapolating", convection,
+                 predictor == Predictor::interpolate    ? "interpolating"
+                 : predictor == Predictor::extrapolate ? "extrapolating"
+                                                       : "previous-weights",
+                 convection,
                  (ref - X0).cwiseAbs().maxCoeff());
       fmt::print("  {:>6} {:>12} {:>7}\n", "steps", "error", "order");
       double prev = 0.0;
@@ -236,7 +239,7 @@ TEST(IbIntegrator, FixedPointsStayWhereTheyAre) {
 }
 
 TEST(IbIntegrator, RestartFromAStateIsBitIdentical) {
-  for (Predictor predictor : {Predictor::interpolate, Predictor::extrapolate}) {
+  for (Predictor predictor : {Predictor::interpolate, Predictor::extrapolate, Predictor::previous_weights}) {
     auto [X0, springs] = ring(48, 0.05);
     PairSprings model(springs);
     const IbParams params = test_params(true, 1, predictor);
@@ -258,7 +261,7 @@ TEST(IbIntegrator, RestartFromAStateIsBitIdentical) {
     EXPECT_TRUE(copy.u == a.u);
     EXPECT_TRUE(copy.convection_prev == a.convection_prev);
     EXPECT_TRUE(copy.velocity_prev == a.velocity_prev);
-    EXPECT_EQ(a.velocity_prev.cols(), predictor == Predictor::extrapolate ? 48 : 0);
+    EXPECT_EQ(a.velocity_prev.cols(), predictor == Predictor::interpolate ? 0 : 48);
   }
 }
 

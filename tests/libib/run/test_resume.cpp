@@ -82,8 +82,8 @@ nlohmann::json resume_scene(const fs::path& dir, double dt) {
 
 class ResumeWithPredictor : public ::testing::TestWithParam<const char*> {};
 
-// With either predictor (the extrapolating one keeps the last step's point velocity in the
-// checkpoint).
+// With every predictor (the extrapolating and previous-weights ones keep a point velocity from
+// the last step in the checkpoint).
 TEST_P(ResumeWithPredictor, InterruptedAndResumedRunIsBitIdentical) {
   const auto dir = ib::test::fresh_test_dir(std::string("resume_") + GetParam());
   auto j = resume_scene(dir, 1e-4);
@@ -106,7 +106,7 @@ TEST(Resume, FlowSceneWithFluxControlIsBitIdentical) {
   expect_bit_identical_resume(dir, j);  // fails if the resumed run starts with C = 0
 }
 
-INSTANTIATE_TEST_SUITE_P(Predictors, ResumeWithPredictor, ::testing::Values("interpolate", "extrapolate"));
+INSTANTIATE_TEST_SUITE_P(Predictors, ResumeWithPredictor, ::testing::Values("interpolate", "extrapolate", "previous_weights"));
 
 TEST(Resume, RefusesACheckpointOfAnotherScene) {
   ib::test::MembraneSpec spec;

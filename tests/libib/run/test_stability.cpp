@@ -8,10 +8,11 @@
 // The largest stable dt is found by bisection in log(dt) and compared with the estimate
 // max(dt_s, dt_v) of run/stable_dt.hpp.
 //   default: two points of the map (stable at 0.5 x the estimate, unstable at 4 x), for a
-//            segment-limited and a tether-limited membrane; "dt": "auto" on a scene whose
-//            explicit dt blows up
-//   IB_SLOW_CASES: the map against spring stiffness, grid, kernel, viscosity and tethers,
-//                  printed as tables with the ratio dt_max / sqrt(rho h^3 / s_max).
+//            segment-limited and a tether-limited membrane, with the default predictor;
+//            "dt": "auto" on a scene whose explicit dt blows up
+//   IB_SLOW_CASES: the map against spring stiffness, grid, kernel, viscosity and tethers
+//                  (the interpolating predictor; the other two on 13 of its rows), printed as
+//                  tables with the ratio dt_max / sqrt(rho h^3 / s_max).
 
 #include "membrane_case.hpp"
 
@@ -43,7 +44,7 @@ struct Case {
   double tether_factor = 0.0;  // > 0: every tether_stride-th point tethered to its start,
   int tether_stride = 4;       //      stiffness tether_factor x the stiffest segment
   int steps = 300;
-  ib::Predictor predictor = ib::Predictor::interpolate;
+  ib::Predictor predictor = ib::IbParams{}.predictor;  // the default (previous_weights)
 };
 
 constexpr double box = 0.04, rho = 1000.0;
@@ -246,7 +247,8 @@ TEST(StabilityMap, PrintsTheMapAndTheEstimateIsStableOnEveryRow) {
               "sqrt(rho h^3/s) [s] | dt_max [s] | dt_max/sqrt(rho h^3/s) | dt_unstable/sqrt(.) | "
               "sqrt(rho h^3/s)/(rho h^2/mu) | dt_max/estimate | trials | seconds |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  const Case base;
+  Case base;
+  base.predictor = ib::Predictor::interpolate;  // the map of docs/stability.md
   for (double E : {1e3, 1e4, 1e5, 1e6, 1e7}) { Case c = base; c.E = E; row("stiffness", c); }
   for (int n : {12, 16, 24, 32}) { Case c = base; c.grid = n; row("grid", c); }
   for (auto k : {ib::KernelType::ib3, ib::KernelType::ib4, ib::KernelType::ib6, ib::KernelType::bspline4}) {
@@ -269,17 +271,15 @@ TEST(StabilityMap, PrintsTheMapAndTheEstimateIsStableOnEveryRow) {
   { Case c = base; c.steps = 1000; row("1000 steps", c); }
 }
 
-// The extrapolating predictor (scene key "predictor"), on rows of the map above: its limit
-// measured 0.30-0.65 of the interpolating predictor's estimate, so its estimate carries the
-// factor ib::extrapolating_factor; every row must be stable at it.
-TEST(StabilityMap, ExtrapolatingPredictorRows) {
-  std::printf("| sweep (extrapolating predictor) | E [Pa] | s_max [N/m] | grid | spacing/h | kernel | mu [Pa s] | convection | tethers | "
+// The rows of the map above that the other predictors (scene key "predictor") are run on.
+void predictor_rows(const char* name, ib::Predictor predictor) {
+  std::printf("| sweep (%s predictor) | E [Pa] | s_max [N/m] | grid | spacing/h | kernel | mu [Pa s] | convection | tethers | "
               "tethers per cell | sqrt(rho h^3/s_cell) [s] | dt_max/sqrt(rho h^3/max(s, s_cell)) | "
               "sqrt(rho h^3/s) [s] | dt_max [s] | dt_max/sqrt(rho h^3/s) | dt_unstable/sqrt(.) | "
-              "sqrt(rho h^3/s)/(rho h^2/mu) | dt_max/estimate | trials | seconds |\n");
+              "sqrt(rho h^3/s)/(rho h^2/mu) | dt_max/estimate | trials | seconds |\n", name);
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   Case base;
-  base.predictor = ib::Predictor::extrapolate;
+  base.predictor = predictor;
   for (double E : {1e3, 1e5, 1e7}) { Case c = base; c.E = E; row("stiffness", c); }
   for (int n : {12, 32}) { Case c = base; c.grid = n; row("grid", c); }
   for (auto k : {ib::KernelType::ib3, ib::KernelType::ib6, ib::KernelType::bspline4}) { Case c = base; c.kernel = k; row("kernel", c); }
@@ -288,6 +288,16 @@ TEST(StabilityMap, ExtrapolatingPredictorRows) {
   { Case c = base; c.convection = true; row("convection", c); }
   { Case c = base; c.steps = 1000; row("1000 steps", c); }
 }
+
+// The extrapolating predictor: its limit measured 0.30-0.65 of the interpolating predictor's
+// estimate, so its estimate carries the factor ib::extrapolating_factor; every row must be
+// stable at it.
+TEST(StabilityMap, ExtrapolatingPredictorRows) { predictor_rows("extrapolating", ib::Predictor::extrapolate); }
+
+// The previous-weights predictor (U = J(X^{n-1/2}) u^n, the default): it uses the fluid's
+// current velocity, so it must be stable at the interpolating predictor's own estimate (no
+// factor).
+TEST(StabilityMap, PreviousWeightsPredictorRows) { predictor_rows("previous-weights", ib::Predictor::previous_weights); }
 #endif
 
 }  // namespace
