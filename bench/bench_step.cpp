@@ -194,7 +194,7 @@ BENCHMARK(BM_step)
     ->ArgNames({"case", "threads", "convection", "predictor"})
     ->Args({0, 1, 1, 0})->Args({0, 2, 1, 0})->Args({0, 1, 1, 2})->Args({0, 2, 1, 2})
     ->Args({1, 1, 1, 0})->Args({1, 2, 1, 0})->Args({1, 1, 0, 0})->Args({1, 1, 1, 1})->Args({1, 2, 1, 1})
-    ->Args({1, 1, 1, 2})->Args({1, 2, 1, 2})
+    ->Args({1, 1, 1, 2})->Args({1, 2, 1, 2})->Args({1, 1, 0, 2})
     ->Args({3, 1, 1, 0})
     ->Args({2, 1, 1, 0})->Args({2, 2, 1, 0})
     ->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -143,6 +143,40 @@ TEST(NavierStokesFft, SkewSymmetricConvectionIsEnergyNeutral) {
   EXPECT_EQ(m, 0.0);
 }
 
+// The convective term against the formula written node by node with periodic indices: the
+// skew-symmetric N_a = sum_d [u_d (a_{+d} - a_{-d}) + (u_d a)_{+d} - (u_d a)_{-d}] / (4 h_d).
+TEST(NavierStokesFft, ConvectionMatchesTheNodeFormula) {
+  for (int threads : {1, 2}) {
+    ThreadPool pool(threads);
+    NavierStokesFft ns(grid, {}, pool, FftPlanning::estimate);
+    const VectorField u = random_field(grid, 16);
+    VectorField N;
+    ns.convection(u, N);
+    const auto& n = grid.n;
+    double err = 0.0, scale = 0.0;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const int at[3] = {i, j, k};
+          for (int a = 0; a < 3; ++a) {
+            double sum = 0.0;
+            for (int d = 0; d < 3; ++d) {
+              int p[3] = {i, j, k}, m[3] = {i, j, k};
+              p[d] = (at[d] + 1) % n[std::size_t(d)];
+              m[d] = (at[d] + n[std::size_t(d)] - 1) % n[std::size_t(d)];
+              const double ud = u[d](i, j, k), udp = u[d](p[0], p[1], p[2]), udm = u[d](m[0], m[1], m[2]);
+              const double ap = u[a](p[0], p[1], p[2]), am = u[a](m[0], m[1], m[2]);
+              sum += (ud * (ap - am) + udp * ap - udm * am) / (4.0 * grid.h(d));
+            }
+            err = std::max(err, std::abs(N[a](i, j, k) - sum));
+            scale = std::max(scale, std::abs(sum));
+          }
+        }
+    fmt::print("convection, {} thread(s): max |N - node formula| = {:.1e} (max |N| {:.1e})\n", threads, err, scale);
+    EXPECT_LT(err, 1e-14 * scale);
+  }
+}
+
 // One step's inputs for comparing ways of taking it: a projected random u, a force g, an
 // earlier convective term N_prev.
 class StepInputs : public ::testing::Test {
