@@ -252,12 +252,8 @@ void IbIntegrator::step(IbState& s, double dt) {
   const Predictor predictor = m.params.predictor;
   const bool stored = predictor != Predictor::interpolate &&
                       s.velocity_prev.cols() == Index(m.all_move() ? s.X.cols() : Index(m.moving.size()));
-  if (stored) {
-    m.U = s.velocity_prev;
-  } else {
-    m.interpolate_moving(s.X, s.u, m.U);
-  }
-  m.move(s.X, 0.5 * dt, m.U, m.X_half);
+  if (!stored) m.interpolate_moving(s.X, s.u, m.U);
+  m.move(s.X, 0.5 * dt, stored ? s.velocity_prev : m.U, m.X_half);
 
   // F^{n+1/2} = F(X^{n+1/2}, t^{n+1/2});  g = S(X^{n+1/2}) F / rho (+ body force / rho)
   //   - (3/2 N(u^n) - 1/2 N(u^{n-1}));  u^{n+1} = P (I - aL)^{-1} [(I + aL) u^n + dt g],
@@ -286,7 +282,7 @@ void IbIntegrator::step(IbState& s, double dt) {
   m.move(s.X, dt, m.U, m.X_half);
   std::swap(s.X, m.X_half);
 
-  if (predictor == Predictor::extrapolate) s.velocity_prev = m.U;
+  if (predictor == Predictor::extrapolate) std::swap(s.velocity_prev, m.U);  // m.U is scratch
   if (m.params.convection) std::swap(s.convection_prev, m.N);
   s.t += dt;
   ++s.step;
