@@ -83,7 +83,7 @@ void BM_interpolate_at(benchmark::State& state) {
 // The midpoint velocity J (a + b) / 2 at 64x32x32 (the paper's grid), two ways, against the
 // number of points: range(0) 0 interpolate_mean (both fields interpolated), 1 the mean
 // formed on the grid (average_in_place) and interpolated once; range(1) points, range(2)
-// threads. The crossover sets IbIntegrator's choice (kMeanOnGridPointsPerNode).
+// threads. The crossover sets IbIntegrator's choice (mean_on_grid_points_per_node in ib_integrator.cpp).
 void BM_midpoint_velocity(benchmark::State& state) {
   const Grid g({0.064, 0.032, 0.032}, {64, 32, 32});
   ThreadPool pool(int(state.range(2)));

@@ -2,8 +2,8 @@
 
 #include "coupling/delta_weights.hpp"
 #include "coupling/spread_interpolate.hpp"
-#include "grid/field_ops.hpp"
 #include "fluid/navier_stokes_fft.hpp"
+#include "grid/field_ops.hpp"
 #include "grid/thread_pool.hpp"
 
 #include <fmt/format.h>
@@ -50,7 +50,7 @@ IbState make_state(const Grid& grid, Eigen::Matrix3Xd X) {
 // grid (see Impl::mean_on_grid). Measured crossovers at 64x32x32 (bench_coupling
 // BM_midpoint_velocity, 2026-12-20): 0.03 on one thread, 0.15-0.3 on two, where the grid
 // pass scales worse than the point loop.
-constexpr double kMeanOnGridPointsPerNode[2] = {0.03, 0.2};  // one thread, more
+constexpr double mean_on_grid_points_per_node[2] = {0.03, 0.2};  // one thread, more
 
 struct IbIntegrator::Impl {
   Grid grid;
@@ -90,11 +90,11 @@ struct IbIntegrator::Impl {
 
   // The midpoint velocity J (u^n + u^{n+1}) / 2 costs either a second interpolation per
   // point (interpolate_mean) or one pass over the grid (average_in_place) and a plain
-  // interpolation; the grid pass wins above kMeanOnGridPointsPerNode moving points per grid
-  // node (bench_coupling BM_midpoint_velocity, docs/benchmarks.md).
+  // interpolation; the grid pass wins above mean_on_grid_points_per_node moving points per
+  // grid node (bench_coupling BM_midpoint_velocity, docs/benchmarks.md).
   bool mean_on_grid() const {
     const double moving_points = double(all_move() ? split_points : Index(moving.size()));
-    return moving_points > kMeanOnGridPointsPerNode[pool.size() > 1] * double(grid.size());
+    return moving_points > mean_on_grid_points_per_node[pool.size() > 1] * double(grid.size());
   }
   bool holds_fixed() const { return params.direct_forcing && !fixed.empty(); }
 
