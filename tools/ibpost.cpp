@@ -5,6 +5,7 @@
 //
 // Exit codes: 0 success, 1 bad input (nothing written), 2 bad command line.
 
+#include "console_log.hpp"
 #include "network/input_error.hpp"
 #include "post/run_post.hpp"
 
@@ -133,6 +134,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   use_huge_pages_for_large_network(network, argv);
+  ibvalve::use_console_logger();
   spdlog::set_level(quiet ? spdlog::level::warn : verbose ? spdlog::level::debug : spdlog::level::info);
 
   o.network = network;

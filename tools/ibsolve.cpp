@@ -5,6 +5,7 @@
 //
 // Exit codes: 0 success, 1 bad input or a run that blew up, 2 bad command line.
 
+#include "console_log.hpp"
 #include "network/input_error.hpp"
 #include "run/run_simulation.hpp"
 #include "scene/scene.hpp"
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  ibvalve::use_console_logger();
   spdlog::set_level(opt.quiet ? spdlog::level::warn : spdlog::level::info);
   spdlog::set_pattern("%v");
 

@@ -26,16 +26,25 @@ namespace {
 
 struct ToolRun {
   int code = -1;
-  std::string output;
+  std::string output;  // stdout, then stderr
+  std::string errors;  // stderr alone
 };
 
-ToolRun ibpost(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(IBPOST_EXE) + " " + args + " > '" + log.string() + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
   std::stringstream ss;
   ss << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+  return ss.str();
+}
+
+// Runs ibpost with stdout into `log` and stderr into log + ".err".
+ToolRun ibpost(const std::string& args, const fs::path& log) {
+  const fs::path err = log.string() + ".err";
+  const std::string cmd = std::string(IBPOST_EXE) + " " + args + " > '" + log.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  ToolRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(log), slurp(err)};
+  r.output += r.errors;
+  return r;
 }
 
 std::size_t count_lines(const fs::path& p) {
@@ -214,8 +223,8 @@ TEST_F(IbpostCli, BadInputExitsOneAndWritesNothing) {
   ToolRun r = ibpost(net_file.string() + " " + results.string() + " --frames all -o " + (root / "old").string(), root / "log");
   std::printf("mismatch: %s", r.output.c_str());
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("frame_000000003.bin"), std::string::npos);
-  EXPECT_NE(r.output.find("points"), std::string::npos);
+  EXPECT_NE(r.errors.find("frame_000000003.bin"), std::string::npos) << "not on stderr: " << r.output;
+  EXPECT_NE(r.errors.find("points"), std::string::npos);
   EXPECT_EQ(std::distance(fs::directory_iterator(root / "old"), fs::directory_iterator()), 1);
   fs::remove(results / "frames" / frame_file_name(3));
 

@@ -27,7 +27,8 @@ namespace {
 
 struct ToolRun {
   int code = -1;
-  std::string output;  // stdout and stderr
+  std::string output;  // stdout, then stderr
+  std::string errors;  // stderr alone
 };
 
 std::string slurp(const fs::path& p) {
@@ -46,10 +47,13 @@ std::string quoted(const fs::path& p) {
 }
 
 ToolRun ibsolve(const std::string& args, const fs::path& dir) {
-  const auto log = dir / "ibsolve.log";
-  const std::string cmd = std::string(IBSOLVE_EXE) + " " + args + " > '" + log.string() + "' 2>&1";
+  const auto out = dir / "ibsolve.out", err = dir / "ibsolve.err";
+  const std::string cmd =
+      std::string(IBSOLVE_EXE) + " " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(log)};
+  ToolRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  r.output += r.errors;
+  return r;
 }
 
 class IbsolveCli : public ::testing::Test {
@@ -71,7 +75,7 @@ class IbsolveCli : public ::testing::Test {
     EXPECT_EQ(r.code, 1);
     std::string expected = "scene.json: ";  // (not "..." + key: GCC 12's -Wrestrict misfires)
     expected += key;
-    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+    EXPECT_NE(r.errors.find(expected), std::string::npos) << "not on stderr: " << r.output;
   }
 
   fs::path dir;
