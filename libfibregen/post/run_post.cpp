@@ -27,9 +27,14 @@ namespace fg {
 namespace {
 
 // Where the network's points sit in the frames: columns first .. first + count - 1 of
-// frames that hold `total` points (several structures are concatenated, run.json).
+// frames that hold `total` points (several structures are concatenated, run.json), and how
+// the scene placed them: X_frame = rotation X_network + translate (identity without a
+// run.json or in one written before 2026-12-20, which did not record it).
 struct PointRange {
   Index first = 0, count = 0, total = 0;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translate = Eigen::Vector3d::Zero();
+  bool placement_known = false;
 };
 
 PointRange point_range(const PostOptions& o, const Network& net) {
@@ -72,6 +77,13 @@ PointRange point_range(const PostOptions& o, const Network& net) {
     r.first = list[chosen].at("first_point").get<Index>();
     r.count = list[chosen].at("points").get<Index>();
     r.total = j.at("points").get<Index>();
+    if (list[chosen].contains("rotation") && list[chosen].contains("translate")) {
+      for (int a = 0; a < 3; ++a) {
+        r.translate[a] = list[chosen]["translate"].at(a).get<double>();
+        for (int b = 0; b < 3; ++b) r.rotation(a, b) = list[chosen]["rotation"].at(a).at(b).get<double>();
+      }
+      r.placement_known = true;
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: structures[{}]: {}", file.string(), chosen, e.what()));
   }
@@ -413,8 +425,15 @@ PostReport run_post(const PostOptions& o) {
     make_plots(o, in, out->dir(), report);
   }
   if (o.export_network) {
+    // In the network's own coordinates, like its tether anchors: the export can replace the
+    // network in the same scene (same translate and rotate) as a deformed start.
     Network moved = net;
-    moved.points = last_X;
+    moved.points = range.rotation.transpose() * (last_X.colwise() - range.translate);
+    if (o.results && !range.placement_known)
+      report.warnings.push_back(fmt::format(
+          "--export-network: {} does not record the structures' placement (a run before 2026-12-20); the "
+          "points are written as in the frames, which differs from the network's coordinates if the scene "
+          "translated or rotated it", (*o.results / "run.json").string()));
     write_network(*o.export_network, moved);
   }
   if (out) {

@@ -9,16 +9,23 @@ namespace ib {
 
 using nlohmann::json;
 
-json structures_json(const SceneSetup& setup) {
+json structures_json(const Scene& scene, const SceneSetup& setup) {
   json a = json::array();
-  for (const auto& p : setup.structures)
+  for (std::size_t i = 0; i < setup.structures.size(); ++i) {
+    const auto& p = setup.structures[i];
+    const StructureSpec& spec = scene.structures.at(i);
+    const Eigen::Matrix3d& R = spec.rotation;
     a.push_back({{"network", std::filesystem::absolute(p.file).lexically_normal().string()},
                  {"first_point", p.offset},
                  {"points", p.net.num_points()},
                  {"segments", p.net.segments.size()},
                  {"elements", p.net.elements.size()},
                  {"tethers", p.net.tethers.size()},
-                 {"beams", p.net.beams.size()}});
+                 {"beams", p.net.beams.size()},
+                 // the placement X_box = R X_network + translate (rows of R)
+                 {"rotation", {{R(0, 0), R(0, 1), R(0, 2)}, {R(1, 0), R(1, 1), R(1, 2)}, {R(2, 0), R(2, 1), R(2, 2)}}},
+                 {"translate", {spec.translate[0], spec.translate[1], spec.translate[2]}}});
+  }
   return a;
 }
 
@@ -56,7 +63,7 @@ json run_json(const RunInfo& info, const char* status, const RunSummary& summary
   if (!summary.ok) j["failure"] = summary.failure;
   j["scene_file"] = std::filesystem::absolute(info.scene->file).lexically_normal().string();
   j["scene"] = scene_to_json(*info.scene);
-  j["structures"] = structures_json(*info.setup);
+  j["structures"] = structures_json(*info.scene, *info.setup);
   if (info.scene->needs_fluid()) j["time_step"] = time_step_json(*info.scene, *info.setup);
   j["points"] = info.setup->X.cols();
   j["threads"] = info.threads;

@@ -42,7 +42,8 @@ StableDt stable_dt_of(const Scene& scene, const SceneSetup& setup);
 // estimate, dt / estimate and the spring that sets the estimate, with the formula.
 nlohmann::json time_step_json(const Scene& scene, const SceneSetup& setup);
 
-// The structures block alone (static mode writes it too).
-nlohmann::json structures_json(const SceneSetup& setup);
+// The structures block alone (static mode writes it too): per structure its network, where
+// its points are in the frames, its counts, and its placement (rotation, translate).
+nlohmann::json structures_json(const Scene& scene, const SceneSetup& setup);
 
 }  // namespace ib

@@ -211,6 +211,49 @@ TEST_F(IbpostCli, PositionsAndExportNetwork) {
   EXPECT_FALSE(fs::exists(root / "none"));
 }
 
+// A run whose scene rotated (90 degrees about z) and translated the network: the frames hold
+// R X + t, the export undoes the placement (run.json's rotation and translate), so that its
+// points are in the network's own coordinates like its tether anchors. A run.json without the
+// placement (older runs) gets the frame points and a warning.
+TEST_F(IbpostCli, ExportNetworkUndoesTheScenesPlacement) {
+  Eigen::Matrix3d R;
+  R << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  const Eigen::Vector3d t(0.02, 0.03, 0.04);
+  Eigen::Matrix3d stretch = Eigen::Matrix3d::Identity();
+  stretch(0, 0) = 1.1;  // the deformation, in the network's coordinates
+  const Eigen::Matrix3Xd deformed = testing::mapped(net.points, stretch);
+  fs::remove_all(results / "frames");
+  fs::create_directories(results / "frames");
+  Frame f;
+  f.step = 5;
+  f.time = 0.5;
+  f.points = (R * deformed).colwise() + t;
+  write_frame(results / "frames" / frame_file_name(5), f);
+  nlohmann::json run = {
+      {"structures", {{{"network", net_file.string()}, {"first_point", 0}, {"points", net.num_points()},
+                       {"rotation", {{R(0, 0), R(0, 1), R(0, 2)}, {R(1, 0), R(1, 1), R(1, 2)}, {R(2, 0), R(2, 1), R(2, 2)}}},
+                       {"translate", {t[0], t[1], t[2]}}}}},
+      {"points", net.num_points()}};
+  std::ofstream(results / "run.json") << run.dump();
+  const std::string args = net_file.string() + " " + results.string() +
+                           " --no-vtk --no-csv --no-summary --no-plots --export-network " + (root / "e.json").string();
+  ToolRun r = ibpost(args, root / "log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Network exported = read_network(root / "e.json");
+  const double err = (exported.points - deformed).cwiseAbs().maxCoeff();
+  std::printf("    export of a rotated and translated run: max |X - X_deformed| = %.1e m\n", err);
+  EXPECT_LT(err, 1e-15);
+  EXPECT_EQ(r.errors.find("placement"), std::string::npos) << r.output;
+
+  run["structures"][0].erase("rotation");
+  run["structures"][0].erase("translate");
+  std::ofstream(results / "run.json") << run.dump();
+  r = ibpost(args, root / "log");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_LT((read_network(root / "e.json").points - f.points).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_NE(r.errors.find("does not record the structures' placement"), std::string::npos) << r.output;
+}
+
 TEST_F(IbpostCli, BadInputExitsOneAndWritesNothing) {
   // A frame whose point count does not match the network.
   Frame f;

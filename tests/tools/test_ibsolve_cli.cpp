@@ -225,6 +225,34 @@ TEST_F(IbsolveCli, RunsIntoTheDefaultFolderAndResumes) {
   EXPECT_EQ(ibsolve(scene_arg() + " --resume " + quoted(dir / "nothing"), dir).code, 1);
 }
 
+// run.json records each structure's placement, and it is the one the frames hold: the first
+// frame is R X + translate of the network's points (ibpost --export-network undoes it).
+TEST_F(IbsolveCli, RunJsonRecordsThePlacement) {
+  auto s = scene;
+  s["structures"][0]["rotate"] = {{"axis", {0, 0, 1}}, {"angle_deg", 90}};
+  s["structures"][0]["translate"] = {0.021, 0.019, 0.02};
+  ib::test::write_scene(dir, s);
+  const auto r = ibsolve(scene_arg() + " --fft-planning estimate -q -o " + quoted(dir / "placed"), dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto run = json::parse(slurp(dir / "placed" / "run.json"));
+  const auto& placed = run["structures"][0];
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+  for (int a = 0; a < 3; ++a) {
+    t[a] = placed["translate"][a].get<double>();
+    for (int b = 0; b < 3; ++b) R(a, b) = placed["rotation"][a][b].get<double>();
+  }
+  EXPECT_EQ(t, Eigen::Vector3d(0.021, 0.019, 0.02));
+  EXPECT_NEAR(R(1, 0), 1.0, 1e-15);
+  EXPECT_NEAR(R(0, 1), -1.0, 1e-15);
+  const fg::Network net = fg::read_network(placed["network"].get<std::string>());
+  const auto frames = fg::list_frames(dir / "placed");
+  ASSERT_FALSE(frames.empty());
+  const fg::Frame first = fg::read_frame(frames.front().path);
+  const Eigen::Matrix3Xd expected = (R * net.points).colwise() + t;
+  EXPECT_LT((first.points - expected).cwiseAbs().maxCoeff(), 1e-15);
+}
+
 TEST_F(IbsolveCli, BlowUpExitsOne) {
   ib::test::MembraneSpec spec;
   spec.n = 6;
