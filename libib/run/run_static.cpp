@@ -38,6 +38,7 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
   so.dynamic_relaxation = scene.statics.dynamic_relaxation;
   so.method = scene.statics.method == StaticSpec::Method::ptc ? StaticMethod::ptc : StaticMethod::newton;
   so.max_ptc_iterations = scene.statics.ptc_iterations;
+  so.loaded_start = scene.statics.loaded_start;
 
   ResultsFolder folder(opt.output_dir, {});
   folder.write_frame(fg::Frame{0.0, 0, setup.X});
@@ -73,7 +74,12 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
   summary.iterations = r.iterations;
   summary.residual = r.residual;
   summary.ok = r.converged;
-  if (!r.converged)
+  if (!r.converged && so.loaded_start && !r.log.empty())  // the ptc solve from the given positions
+    summary.failure = fmt::format("{}: the pseudo-transient solve from the loaded start (static.start) did not "
+                                  "converge at the full load: residual {:.3e} N after {} pseudo-time steps; "
+                                  "frame 1 holds the start",
+                                  scene.file.string(), r.log.back().residual, r.log.back().iterations);
+  else if (!r.converged)
     summary.failure = fmt::format("{}: the static solver stopped at {:.4g} % of the load with "
                                   "residual {:.3e} N after {} Newton and {} relaxation iterations; "
                                   "frame 1 holds the last converged state",

@@ -29,6 +29,7 @@ constexpr double huge = 1.0e300;
 const std::vector<std::string> mode_names = {"dynamic", "static", "static-ib"};
 const std::vector<std::string> contact_law_names = {"linear", "smooth"};    // ContactLaw's order
 const std::vector<std::string> static_method_names = {"newton", "ptc"};    // StaticSpec::Method's order
+const std::vector<std::string> static_start_names = {"unloaded", "loaded"};  // StaticSpec::loaded_start
 const std::vector<std::string> hold_names = {"none", "tethered", "all"};  // Hold's order
 const std::vector<std::string> predictor_names = {"interpolate", "extrapolate", "previous_weights"};  // Predictor's order
 const std::vector<std::string> kernel_names = {"ib4", "ib3", "ib6", "bspline4"};  // KernelType's order
@@ -244,6 +245,9 @@ StaticSpec parse_static(JsonReader r) {
   s.method = enum_choice(r, "method", static_method_names, StaticSpec::Method::newton);
   s.ptc_iterations = static_cast<int>(r.integer("ptc_iterations", s.ptc_iterations, 1, 10000000));
   s.tension_only = r.boolean("tension_only", s.tension_only);
+  s.loaded_start = enum_choice(r, "start", static_start_names, 0) == 1;
+  if (s.loaded_start && s.method != StaticSpec::Method::ptc)
+    r.fail("start", "\"loaded\" needs \"method\": \"ptc\" (load-stepped Newton starts from zero load)");
   r.finish();
   return s;
 }
@@ -440,7 +444,8 @@ json scene_to_json(const Scene& s) {
                  {"dynamic_relaxation", s.statics.dynamic_relaxation},
                  {"method", static_method_names[static_cast<std::size_t>(s.statics.method)]},
                  {"ptc_iterations", s.statics.ptc_iterations},
-                 {"tension_only", s.statics.tension_only}};
+                 {"tension_only", s.statics.tension_only},
+                 {"start", static_start_names[s.statics.loaded_start ? 1 : 0]}};
   if (s.statics.load_steps > 0) {  // read back as given: the two ways are exclusive
     j["static"].erase("first_step");
     j["static"].erase("max_step");

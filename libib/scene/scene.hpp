@@ -141,6 +141,10 @@ struct StaticSpec {
   enum class Method { newton, ptc } method = Method::newton;
   int ptc_iterations = 5000;
   bool tension_only = false;  // springs carry no compression (forces/spring_forces.hpp)
+  // "unloaded" (the given positions are first brought to equilibrium at zero load) or
+  // "loaded" (method "ptc" only: the full load at once from the given positions, for a start
+  // that is already deformed, e.g. an earlier equilibrium from ibpost --export-network).
+  bool loaded_start = false;
 };
 
 // Stopping rule of the quasi-static IB analysis (mode "static-ib", Section 2.5.1 of the

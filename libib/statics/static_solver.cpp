@@ -424,12 +424,17 @@ StaticResult solve_static(const ForceSum& forces, const Eigen::Matrix3Xd& X0, co
   const double t_end = o.t_end;
   if (o.method == StaticMethod::ptc && has_tangent) {
     // The start at zero load (usually at rest: no iteration), then the full load at once:
-    // the pseudo time is the load path.
-    double lambda0 = 0.0;
-    const NewtonOutcome n0 = newton({forces, 0.0}, res.X, converged_below(forces, res.X, 0.0, o, f_s),
-                                    o.max_newton_iterations, solver, lambda0);
-    res.log.push_back({0.0, 0.0, n0.iterations, n0.residual, n0.converged, "newton"});
-    res.iterations += n0.iterations;
+    // the pseudo time is the load path. A loaded start skips the first part: relaxing a
+    // deformed start at zero load would undo the deformation it brings.
+    NewtonOutcome n0;
+    n0.converged = o.loaded_start;
+    if (!o.loaded_start) {
+      double lambda0 = 0.0;
+      n0 = newton({forces, 0.0}, res.X, converged_below(forces, res.X, 0.0, o, f_s), o.max_newton_iterations,
+                  solver, lambda0);
+      res.log.push_back({0.0, 0.0, n0.iterations, n0.residual, n0.converged, "newton"});
+      res.iterations += n0.iterations;
+    }
     if (n0.converged) {
       Eigen::Matrix3Xd X = res.X;
       const NewtonOutcome p = pseudo_transient(forces, t_end, X, converged_below(forces, X, t_end, o, f_s),

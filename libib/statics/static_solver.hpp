@@ -95,6 +95,9 @@ struct StaticOptions {
   bool dynamic_relaxation = true;  // fall back to it where Newton fails
   int max_relaxation_iterations = 20000;  // per fallback
   std::function<void(const PtcStep&)> on_ptc_step;  // called for every ptc step tried (may be empty)
+  // ptc only: start at the full load from X0 instead of first bringing X0 to equilibrium at
+  // zero load (a start that is already deformed, such as an earlier equilibrium).
+  bool loaded_start = false;
 };
 
 struct LoadStepLog {

@@ -126,6 +126,24 @@ TEST_F(SceneTest, StaticSceneNeedsNoFluid) {
   EXPECT_EQ(s.loads[0].distribution, ib::PressureSplit::even);
 }
 
+// static.start: "unloaded" (default) or "loaded", the latter for the ptc method only.
+TEST_F(SceneTest, StaticStartFromADeformedState) {
+  json j = json::parse(R"({ "mode": "static",
+      "structures": [ { "network": "nets/sphere.json" } ],
+      "static": { "method": "ptc" },
+      "loads": [ { "type": "pressure", "region": "leaflet", "value": 16000, "ramp": 1.0 } ] })");
+  EXPECT_FALSE(parse(j).statics.loaded_start);
+  EXPECT_EQ(ib::scene_to_json(parse(j)).at("static").at("start"), "unloaded");
+  j["static"]["start"] = "loaded";
+  EXPECT_TRUE(parse(j).statics.loaded_start);
+  EXPECT_EQ(ib::scene_to_json(parse(j)).at("static").at("start"), "loaded");
+  j["static"]["start"] = "deformed";
+  expect_error(j, "static.start");
+  j["static"]["start"] = "loaded";
+  j["static"]["method"] = "newton";
+  expect_error(j, "static.start", "ptc");
+}
+
 TEST_F(SceneTest, StaticIbOptions) {
   auto j = example();
   j["mode"] = "static-ib";

@@ -86,6 +86,30 @@ TEST(StaticPtc, FreeEdgedFlapWithEvenSplitNewtonStallsPtcConverges) {
   EXPECT_GT(dmax, 1e-4);                 // it bulged
 }
 
+// A start that is already deformed (here the flap's equilibrium, as from ibpost
+// --export-network): with loaded_start the solve stays there (no step), while the default
+// first relaxes it at zero load, which undoes the deformation, and then has to find the
+// equilibrium again.
+TEST(StaticPtc, LoadedStartKeepsADeformedStart) {
+  const Flap f = flap(6, false);
+  ib::StaticOptions ptc;
+  ptc.method = ib::StaticMethod::ptc;
+  const ib::StaticResult first = ib::solve_static(f.forces, f.q.net.points, ptc);
+  ASSERT_TRUE(first.converged);
+  ptc.force_scale = first.force_scale;  // the same test in both restarts
+  ib::StaticOptions loaded = ptc;
+  loaded.loaded_start = true;
+  const ib::StaticResult a = ib::solve_static(f.forces, first.X, loaded);
+  const ib::StaticResult b = ib::solve_static(f.forces, first.X, ptc);
+  std::printf("restart from the equilibrium: loaded start %d steps (converged %d, moved %.1e m), unloaded start %d "
+              "steps (converged %d)\n", a.iterations, a.converged, (a.X - first.X).cwiseAbs().maxCoeff(), b.iterations,
+              b.converged);
+  ASSERT_TRUE(a.converged);
+  EXPECT_EQ(a.iterations, 0);
+  EXPECT_TRUE(a.X == first.X);
+  EXPECT_GT(b.iterations, 5);  // relaxed at zero load, then loaded again
+}
+
 TEST(StaticPtc, TensionOnlySpringsGiveAnEquilibriumWithoutCompression) {
   const Flap f = flap(6, true);
   ib::StaticOptions ptc;
