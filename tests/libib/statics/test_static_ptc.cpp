@@ -54,6 +54,12 @@ double imbalance(const Flap& f, const Eigen::Matrix3Xd& X) {
   return (pressure + reaction).norm() / pressure.norm();
 }
 
+ib::StaticOptions ptc_options() {
+  ib::StaticOptions o;
+  o.method = ib::StaticMethod::ptc;
+  return o;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -68,10 +74,8 @@ TEST(StaticPtc, FreeEdgedFlapWithEvenSplitNewtonStallsPtcConverges) {
               100 * rn.load_factor, rn.iterations, seconds_since(t0));
   EXPECT_FALSE(rn.converged);  // the mechanism this test is about; if Newton learns it, drop this line
 
-  ib::StaticOptions ptc;
-  ptc.method = ib::StaticMethod::ptc;
   t0 = std::chrono::steady_clock::now();
-  const ib::StaticResult r = ib::solve_static(f.forces, f.q.net.points, ptc);
+  const ib::StaticResult r = ib::solve_static(f.forces, f.q.net.points, ptc_options());
   const double f_p = ib::total_force(*f.forces.models()[2], r.X, 1.0).norm();
   const double res = ib::total_force(f.forces, r.X, 1.0).norm();
   const double dmax = (r.X - f.q.net.points).colwise().norm().maxCoeff();
@@ -88,12 +92,11 @@ TEST(StaticPtc, FreeEdgedFlapWithEvenSplitNewtonStallsPtcConverges) {
 
 // A start that is already deformed (here the flap's equilibrium, as from ibpost
 // --export-network): with loaded_start the solve stays there (no step), while the default
-// first relaxes it at zero load, which undoes the deformation, and then has to find the
-// equilibrium again.
+// first relaxes it at zero load, which undoes the deformation (and on this flap, with its
+// swinging free edge, that relaxation does not even converge).
 TEST(StaticPtc, LoadedStartKeepsADeformedStart) {
   const Flap f = flap(6, false);
-  ib::StaticOptions ptc;
-  ptc.method = ib::StaticMethod::ptc;
+  ib::StaticOptions ptc = ptc_options();
   const ib::StaticResult first = ib::solve_static(f.forces, f.q.net.points, ptc);
   ASSERT_TRUE(first.converged);
   ptc.force_scale = first.force_scale;  // the same test in both restarts
@@ -107,14 +110,12 @@ TEST(StaticPtc, LoadedStartKeepsADeformedStart) {
   ASSERT_TRUE(a.converged);
   EXPECT_EQ(a.iterations, 0);
   EXPECT_TRUE(a.X == first.X);
-  EXPECT_GT(b.iterations, 5);  // relaxed at zero load, then loaded again
+  EXPECT_FALSE(b.converged && b.iterations <= 5);  // relaxed at zero load first
 }
 
 TEST(StaticPtc, TensionOnlySpringsGiveAnEquilibriumWithoutCompression) {
   const Flap f = flap(6, true);
-  ib::StaticOptions ptc;
-  ptc.method = ib::StaticMethod::ptc;
-  const ib::StaticResult r = ib::solve_static(f.forces, f.q.net.points, ptc);
+  const ib::StaticResult r = ib::solve_static(f.forces, f.q.net.points, ptc_options());
   ASSERT_TRUE(r.converged);
   int slack = 0;
   for (const auto& s : f.q.net.segments)
