@@ -131,8 +131,7 @@ TEST(StaticPtc, TensionOnlySpringsGiveAnEquilibriumWithoutCompression) {
 TEST(StaticPtc, StepTraceReportsEveryStepTried) {
   const Flap f = flap(6, false);
   std::vector<ib::PtcStep> steps;
-  ib::StaticOptions ptc;
-  ptc.method = ib::StaticMethod::ptc;
+  ib::StaticOptions ptc = ptc_options();
   ptc.on_ptc_step = [&](const ib::PtcStep& s) { steps.push_back(s); };
   const ib::StaticResult r = ib::solve_static(f.forces, f.q.net.points, ptc);
   ASSERT_TRUE(r.converged);
