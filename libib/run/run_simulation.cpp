@@ -317,60 +317,70 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   const auto& T = scene.time;
   const auto due = [](std::int64_t n, std::int64_t every) { return every > 0 && n % every == 0; };
   const bool log_to_console = !opt.quiet && !stderr_is_terminal();  // else the progress line
-  if (!resume_step) {
-    const auto g = sample_of(state, integ, dt);
-    outputs.write(state, g, due(0, scene.snapshots.stride));
-    if (log_to_console) spdlog::info("{}", format_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic}));
-  }
-  times.setup = seconds_since(t_start);
-
-  // ---- loop: step -> guard -> output -> checkpoint ----------------------------------------
   RunSummary summary;
   std::string last_checkpoint;
   ProgressLine progress(opt.progress && !opt.quiet && stderr_is_terminal(), state.step, T.num_steps, T.end);
   // Energies and CFL every few steps (and at every output): a blow-up grows by orders of
   // magnitude per step, so a few steps' delay costs nothing; positions every step.
   const std::int64_t guard_stride = std::clamp<std::int64_t>(scene.guard.window / 2, 1, 5);
-  const auto t_loop = Clock::now();
+  auto t_loop = Clock::now();
   const std::int64_t first_step = state.step;
-  while (state.step < T.num_steps) {
-    integ.step(state, dt);
-    if (forcing) forcing->update(state.t, state.u);
-    const std::int64_t n = state.step;
-    const bool output = due(n, T.output_stride) || n == T.num_steps;
-    const bool checkpoint = due(n, T.checkpoint_every) && n != T.num_steps;
-
-    auto t0 = Clock::now();
-    std::optional<std::string> bad = guard.check_positions(state.X);
-    GuardSample g{n, state.t};
-    // A checkpoint is written only of a fully checked state: it must be a good one.
-    if (!bad && (output || checkpoint || n % guard_stride == 0)) {
-      g = sample_of(state, integ, dt);
-      bad = guard.check(g);
+  // Whatever stops the run from here on (an exception of a step or an output included) ends
+  // it as "failed" in run.json with the message, not as a run.json that still says "running".
+  try {
+    if (!resume_step) {
+      const auto g = sample_of(state, integ, dt);
+      outputs.write(state, g, due(0, scene.snapshots.stride));
+      if (log_to_console) spdlog::info("{}", format_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic}));
     }
-    times.guard += seconds_since(t0);
-    if (bad) {
-      progress.finish();
-      summary.ok = false;
-      summary.failure = blowup_message(g, *bad, setup, scene, grid, last_checkpoint);
-      break;
+    times.setup = seconds_since(t_start);
+
+    // ---- loop: step -> guard -> output -> checkpoint ----------------------------------------
+    t_loop = Clock::now();
+    while (state.step < T.num_steps) {
+      integ.step(state, dt);
+      if (forcing) forcing->update(state.t, state.u);
+      const std::int64_t n = state.step;
+      const bool output = due(n, T.output_stride) || n == T.num_steps;
+      const bool checkpoint = due(n, T.checkpoint_every) && n != T.num_steps;
+
+      auto t0 = Clock::now();
+      std::optional<std::string> bad = guard.check_positions(state.X);
+      GuardSample g{n, state.t};
+      // A checkpoint is written only of a fully checked state: it must be a good one.
+      if (!bad && (output || checkpoint || n % guard_stride == 0)) {
+        g = sample_of(state, integ, dt);
+        bad = guard.check(g);
+      }
+      times.guard += seconds_since(t0);
+      if (bad) {
+        progress.finish();
+        summary.ok = false;
+        summary.failure = blowup_message(g, *bad, setup, scene, grid, last_checkpoint);
+        break;
+      }
+
+      t0 = Clock::now();
+      if (output) outputs.write(state, g, due(n, scene.snapshots.stride));
+      times.output += seconds_since(t0);
+
+      t0 = Clock::now();
+      if (checkpoint) {
+        write_checkpoint(folder.checkpoint_path(), checkpoint_with(state, meta, forcing ? &*forcing : nullptr));
+        last_checkpoint = fmt::format("{} (step {})", folder.checkpoint_path().string(), n);
+      }
+      times.checkpoint += seconds_since(t0);
+
+      if (output && log_to_console) spdlog::info("{}", format_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic}));
+      progress.update(n, state.t);
+      if (settle.active && output && settle.check(state, g.max_speed)) break;
+      if (opt.stop_after_step >= 0 && n >= opt.stop_after_step) break;
     }
-
-    t0 = Clock::now();
-    if (output) outputs.write(state, g, due(n, scene.snapshots.stride));
-    times.output += seconds_since(t0);
-
-    t0 = Clock::now();
-    if (checkpoint) {
-      write_checkpoint(folder.checkpoint_path(), checkpoint_with(state, meta, forcing ? &*forcing : nullptr));
-      last_checkpoint = fmt::format("{} (step {})", folder.checkpoint_path().string(), n);
-    }
-    times.checkpoint += seconds_since(t0);
-
-    if (output && log_to_console) spdlog::info("{}", format_log_row({g.step, g.time, g.max_speed, g.cfl, g.kinetic, g.elastic}));
-    progress.update(n, state.t);
-    if (settle.active && output && settle.check(state, g.max_speed)) break;
-    if (opt.stop_after_step >= 0 && n >= opt.stop_after_step) break;
+  } catch (const std::exception& e) {
+    progress.finish();
+    summary.ok = false;
+    summary.failure = fmt::format("{}: the run stopped at step {} (t = {:.6g} s): {}", scene.file.string(), state.step,
+                                  state.t, e.what());
   }
   progress.finish();
   times.loop = seconds_since(t_loop);

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace ib {
 
@@ -16,12 +17,34 @@ void place_network(fg::Network& net, const StructureSpec& spec) {
   for (auto& t : net.tethers) t.anchor = spec.rotation * t.anchor + spec.translate;
 }
 
+namespace {
+
+// The fluid box is periodic, so a structure may stick out of it, but not by more than a
+// thousand box lengths: beyond that the positions say more about a wrong translate or unit
+// than about the valve (and the kernel weights need positions of at most ~1e9 cells).
+void check_placement(const Scene& scene, std::size_t k, const PlacedStructure& p) {
+  constexpr double box_lengths = 1.0e3;
+  for (fg::Index q = 0; q < p.net.num_points(); ++q)
+    for (int d = 0; d < 3; ++d) {
+      const double L = scene.fluid.box[std::size_t(d)], x = p.net.points(d, q);
+      if (!(std::abs(x - 0.5 * L) <= box_lengths * L))
+        throw fg::InputError(fmt::format(
+            "{}: structures[{}] ({}): point {} lands at {} = {:.6g} m, more than {:g} box lengths from the "
+            "{:.6g} m box: check translate, rotate and the network's unit",
+            scene.file.string(), k, p.file.string(), q, "xyz"[d], x, box_lengths, L));
+    }
+}
+
+}  // namespace
+
 SceneSetup setup_scene(const Scene& scene) {
   SceneSetup s;
   fg::Index offset = 0;
-  for (const auto& spec : scene.structures) {
+  for (std::size_t k = 0; k < scene.structures.size(); ++k) {
+    const StructureSpec& spec = scene.structures[k];
     PlacedStructure p{spec.network, fg::read_network(spec.network), offset};
     place_network(p.net, spec);
+    if (scene.needs_fluid()) check_placement(scene, k, p);
     for (fg::Index q : apply_hold(p.net, spec.hold)) s.held_points.push_back(offset + q);
     offset += p.net.num_points();
     s.structures.push_back(std::move(p));

@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""Scene fuzzing of ibsolve: nothing a user writes in a scene may crash it.
+
+Builds a small clamped membrane (gmsh + fibregen), writes a dynamic and a static scene for it,
+then runs ibsolve (--stop-after 2) on scenes with one random change each: a key deleted, or a
+value replaced by a number out of range, a wrong type, an empty array or object. Every run must
+end with exit code 0 or 1 (never a signal, never a hang), a failure must say what went wrong
+on stderr, and a failed run must leave either no results folder or a complete run.json that
+says it failed (no half-written output).
+
+    tests/tools/scene_fuzz.py --tools build/tools --work /tmp/fuzz --runs 120 --seed 1
+"""
+import argparse
+import copy
+import json
+import random
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+VALUES = [-1, 0, 1e300, -1e300, 1e-300, 3, 2**40, "text", "", [], {}, None, True, [1, 2], [0, 0, 0]]
+
+
+def build_network(tools: Path, work: Path) -> Path:
+    msh, cfg, net = work / "square.msh", work / "fibregen.json", work / "square.json"
+    subprocess.run(["gmsh", "-2", ROOT / "geometry" / "membrane_square.geo", "-setnumber", "mesh_size", "2",
+                    "-format", "msh41", "-o", msh], check=True, capture_output=True)
+    cfg.write_text(json.dumps({"unit": "mm", "surfaces": {"leaflet": {"E": 5.4e6, "thickness": 1e-4}},
+                               "tethers": {"clamp": {"stiffness": 1e4}}}))
+    subprocess.run([tools / "fibregen", msh, "--config", cfg, "--output", net, "--quiet"], check=True)
+    return net
+
+
+def scenes(net: Path) -> list:
+    structure = {"network": str(net), "translate": [0.008, 0.008, 0.008]}
+    load = {"type": "pressure", "region": "leaflet", "value": 100, "ramp": 1e-4, "side": "along-normal"}
+    dynamic = {"structures": [structure], "loads": [load],
+               "fluid": {"density": 1000, "viscosity": 1e-3, "box": [0.016, 0.016, 0.016], "grid": [16, 16, 16]},
+               "time": {"dt": 1e-5, "end": 1e-4, "output_every": 5e-5}, "kernel": "ib4",
+               "probes": [{"name": "p", "type": "pressure", "at": [0.008, 0.008, 0.01]},
+                          {"name": "u", "type": "velocity", "at": [0.008, 0.008, 0.01]}],
+               "snapshots": {"every": 5e-5, "fields": ["velocity"]}}
+    static = {"mode": "static", "structures": [structure], "loads": [dict(load, value=16000, ramp=1.0)],
+              "static": {"method": "ptc", "ptc_iterations": 5}}
+    return [dynamic, static]
+
+
+def places(o, path=()):
+    if path:
+        yield path
+    items = o.items() if isinstance(o, dict) else enumerate(o) if isinstance(o, list) else []
+    for k, v in items:
+        yield from places(v, path + (k,))
+
+
+def mutate(scene, rng):
+    s = copy.deepcopy(scene)
+    path = rng.choice(list(places(s)))
+    parent = s
+    for k in path[:-1]:
+        parent = parent[k]
+    key = path[-1]
+    if isinstance(parent, dict) and rng.random() < 0.3:
+        del parent[key]
+        return s, f"deleted {'.'.join(map(str, path))}"
+    value = rng.choice(VALUES)
+    parent[key] = value
+    return s, f"{'.'.join(map(str, path))} = {json.dumps(value)}"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--tools", type=Path, required=True)
+    ap.add_argument("--work", type=Path, required=True)
+    ap.add_argument("--runs", type=int, default=120)
+    ap.add_argument("--seed", type=int, default=1)
+    a = ap.parse_args()
+    shutil.rmtree(a.work, ignore_errors=True)
+    a.work.mkdir(parents=True)
+    rng = random.Random(a.seed)
+    bases = scenes(build_network(a.tools, a.work))
+    bad, failed = [], 0
+    for run in range(a.runs):
+        scene, change = mutate(bases[run % len(bases)], rng)
+        file, out = a.work / "scene.json", a.work / "results"
+        file.write_text(json.dumps(scene))
+        shutil.rmtree(out, ignore_errors=True)
+        cmd = [a.tools / "ibsolve", file, "-o", out, "-q", "--stop-after", "2", "--wisdom", "none",
+               "--fft-planning", "estimate"]
+        try:
+            r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        except subprocess.TimeoutExpired:
+            bad.append(f"{change}: no exit within 120 s")
+            continue
+        why = None
+        if r.returncode not in (0, 1):
+            why = f"exit code {r.returncode}"
+        elif r.returncode == 1:
+            failed += 1
+            if not r.stderr.strip():
+                why = "exit 1 with nothing on stderr"
+            elif out.exists():
+                try:
+                    status = json.loads((out / "run.json").read_text()).get("status")
+                except (OSError, ValueError):
+                    status = None
+                if status != "failed":
+                    why = f"a results folder without a run.json that says it failed ({status})"
+        if why:
+            bad.append(f"{change}: {why}; stderr: {r.stderr.strip()[-300:]}")
+        elif run % 20 == 0:
+            last = (r.stderr.strip().splitlines() or ["(ran)"])[-1]
+            print(f"run {run:3d}: {change}: exit {r.returncode}: {last[:150]}")
+    print(f"{a.runs} mutated scenes: {a.runs - failed} ran, {failed} refused or failed cleanly, {len(bad)} bad")
+    for b in bad:
+        print("BAD", b)
+    sys.exit(1 if bad else 0)
+
+
+if __name__ == "__main__":
+    main()
