@@ -134,6 +134,10 @@ FibregenConfig parse_fibregen_config(const std::string& json_text, const std::st
 
   FibregenConfig config;
   config.file = where;
+  // Required: a mesh file does not say its unit, and a guess of metres for a millimetre mesh
+  // makes a valve a thousand times too large without any error downstream.
+  if (!root.contains("unit"))
+    p.fail("unit", "missing: the mesh's length unit, one of \"m\", \"cm\", \"mm\", \"um\" (docs/fibregen.md)");
   const std::string unit = p.string(root, "", "unit", "m");
   if (unit == "m") config.unit = LengthUnit::m;
   else if (unit == "cm") config.unit = LengthUnit::cm;

@@ -1,14 +1,15 @@
 #!/usr/bin/python3
-"""Scene fuzzing of ibsolve: nothing a user writes in a scene may crash it.
+"""Input fuzzing of ibsolve and fibregen: nothing a user writes in a scene or a config may crash them.
 
 Builds a small clamped membrane (gmsh + fibregen), writes a dynamic and a static scene for it,
 then runs ibsolve (--stop-after 2) on scenes with one random change each: a key deleted, or a
 value replaced by a number out of range, a wrong type, an empty array or object. Every run must
 end with exit code 0 or 1 (never a signal, never a hang), a failure must say what went wrong
 on stderr, and a failed run must leave either no results folder or a complete run.json that
-says it failed (no half-written output).
+says it failed (no half-written output). Then the same for fibregen's config (--config-runs):
+exit 0 or 1, a message on stderr, and no network file after a failure.
 
-    tests/tools/scene_fuzz.py --tools build/tools --work /tmp/fuzz --runs 120 --seed 1
+    tests/tools/scene_fuzz.py --tools build/tools --work /tmp/fuzz --runs 120 --config-runs 60 --seed 1
 """
 import argparse
 import copy
@@ -24,14 +25,49 @@ ROOT = Path(__file__).resolve().parents[2]
 VALUES = [-1, 0, 1e300, -1e300, 1e-300, 3, 2**40, "text", "", [], {}, None, True, [1, 2], [0, 0, 0]]
 
 
+CONFIG = {"unit": "mm", "mesh_size": 2.0, "surfaces": {"leaflet": {"E": 5.4e6, "thickness": 1e-4, "bending": 1.0}},
+          "tethers": {"clamp": {"stiffness": 1e4}}}
+
+
 def build_network(tools: Path, work: Path) -> Path:
     msh, cfg, net = work / "square.msh", work / "fibregen.json", work / "square.json"
     subprocess.run(["gmsh", "-2", ROOT / "geometry" / "membrane_square.geo", "-setnumber", "mesh_size", "2",
                     "-format", "msh41", "-o", msh], check=True, capture_output=True)
-    cfg.write_text(json.dumps({"unit": "mm", "surfaces": {"leaflet": {"E": 5.4e6, "thickness": 1e-4}},
-                               "tethers": {"clamp": {"stiffness": 1e4}}}))
+    cfg.write_text(json.dumps(CONFIG))
     subprocess.run([tools / "fibregen", msh, "--config", cfg, "--output", net, "--quiet"], check=True)
     return net
+
+
+def fuzz_config(tools: Path, work: Path, runs: int, rng) -> list:
+    """fibregen on mutated configs: the problems found (empty if none)."""
+    bad, refused = [], 0
+    for run in range(runs):
+        cfg, change = mutate(CONFIG, rng)
+        file, net = work / "config.json", work / "fuzz_net.json"
+        file.write_text(json.dumps(cfg))
+        net.unlink(missing_ok=True)
+        try:
+            r = subprocess.run([tools / "fibregen", work / "square.msh", "--config", file, "--output", net, "--quiet"],
+                               capture_output=True, text=True, timeout=120)
+        except subprocess.TimeoutExpired:
+            bad.append(f"config {change}: no exit within 120 s")
+            continue
+        why = None
+        if r.returncode not in (0, 1):
+            why = f"exit code {r.returncode}"
+        elif r.returncode == 1:
+            refused += 1
+            if not r.stderr.strip():
+                why = "exit 1 with nothing on stderr"
+            elif net.exists():
+                why = "a network file written by a failed run"
+        if why:
+            bad.append(f"config {change}: {why}; stderr: {r.stderr.strip()[-300:]}")
+        elif run % 20 == 0:
+            last = (r.stderr.strip().splitlines() or ["(built)"])[-1]
+            print(f"config {run:3d}: {change}: exit {r.returncode}: {last[:150]}")
+    print(f"{runs} mutated fibregen configs: {runs - refused} built, {refused} refused, {len(bad)} bad")
+    return bad
 
 
 def scenes(net: Path) -> list:
@@ -76,6 +112,7 @@ def main():
     ap.add_argument("--tools", type=Path, required=True)
     ap.add_argument("--work", type=Path, required=True)
     ap.add_argument("--runs", type=int, default=120)
+    ap.add_argument("--config-runs", type=int, default=0)
     ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
     shutil.rmtree(a.work, ignore_errors=True)
@@ -115,6 +152,7 @@ def main():
             last = (r.stderr.strip().splitlines() or ["(ran)"])[-1]
             print(f"run {run:3d}: {change}: exit {r.returncode}: {last[:150]}")
     print(f"{a.runs} mutated scenes: {a.runs - failed} ran, {failed} refused or failed cleanly, {len(bad)} bad")
+    bad += fuzz_config(a.tools, a.work, a.config_runs, rng)
     for b in bad:
         print("BAD", b)
     sys.exit(1 if bad else 0)

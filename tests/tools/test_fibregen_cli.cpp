@@ -149,23 +149,23 @@ TEST_F(FibregenCli, BadArgumentsExit2) {
 
 TEST_F(FibregenCli, ConfigErrors) {
   const fs::path mesh = data / "leaflet_chord_22.msh";
-  expect_input_error(mesh, file("unknown.json", R"({"surfaces": {"*": {"E": 1, "thickness": 1}}, "tether": {}})"),
+  expect_input_error(mesh, file("unknown.json", R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}}, "tether": {}})"),
                      {"unknown.json", "tether: unknown key"});
-  expect_input_error(mesh, file("nested.json", R"({"surfaces": {"*": {"E": 1, "thickness": 1, "poisson": 0.3}}})"),
+  expect_input_error(mesh, file("nested.json", R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1, "poisson": 0.3}}})"),
                      {"nested.json", "surfaces.\"*\".poisson: unknown key"});
-  expect_input_error(mesh, file("exact.json", R"({"surfaces": {"anterior": {"E": 1, "thickness": 1}}})"),
+  expect_input_error(mesh, file("exact.json", R"({"unit": "m", "surfaces": {"anterior": {"E": 1, "thickness": 1}}})"),
                      {"exact.json", "surfaces.\"anterior\"", "no surface named 'anterior'", "'leaflet'"});
-  expect_input_error(mesh, file("nomat.json", R"({"surfaces": {"post*": {"E": 1, "thickness": 1}}})"),
+  expect_input_error(mesh, file("nomat.json", R"({"unit": "m", "surfaces": {"post*": {"E": 1, "thickness": 1}}})"),
                      {"no material for surface 'leaflet'"});
-  expect_input_error(mesh, file("tether.json", R"({"surfaces": {"*": {"E": 1, "thickness": 1}}, "tethers": {"rim": {"stiffness": 1}}})"),
+  expect_input_error(mesh, file("tether.json", R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}}, "tethers": {"rim": {"stiffness": 1}}})"),
                      {"tethers.\"rim\"", "no group named 'rim'"});
-  expect_input_error(mesh, file("chord.json", R"({"surfaces": {"*": {"E": 1, "thickness": 1}}, "chords": {"annulus_x": {"E": 1, "area": 1}}})"),
+  expect_input_error(mesh, file("chord.json", R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}}, "chords": {"annulus_x": {"E": 1, "area": 1}}})"),
                      {"chords.\"annulus_x\"", "no curve named 'annulus_x'"});
-  expect_input_error(mesh, file("neg.json", R"({"surfaces": {"*": {"E": 0, "thickness": 1}}})"),
+  expect_input_error(mesh, file("neg.json", R"({"unit": "m", "surfaces": {"*": {"E": 0, "thickness": 1}}})"),
                      {"surfaces.\"*\".E: expected a number > 0, got 0"});
   expect_input_error(mesh, file("unit.json", R"({"unit": "inch", "surfaces": {"*": {"E": 1, "thickness": 1}}})"),
                      {"unit: expected one of"});
-  expect_input_error(mesh, file("broken.json", R"({"surfaces": )"), {"broken.json", "not valid JSON"});
+  expect_input_error(mesh, file("broken.json", R"({"unit": "m", "surfaces": )"), {"broken.json", "not valid JSON"});
   expect_input_error(mesh, path("absent.json"), {"absent.json", "cannot open"});
 }
 
@@ -232,7 +232,7 @@ TEST_F(FibregenCli, RepairsWarnWithCounts) {
 }
 
 TEST_F(FibregenCli, ChordErrors) {
-  const fs::path cfg = file("c.json", R"({"surfaces": {"*": {"E": 1, "thickness": 1}}, "chords": {"chord_*": {"E": 1, "area": 1}}})");
+  const fs::path cfg = file("c.json", R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}}, "chords": {"chord_*": {"E": 1, "area": 1}}})");
   const std::vector<std::string> quads = {"3 1 1 2 5 4", "3 1 2 3 6 5"};
   auto with_chord = [&](std::vector<std::array<double, 3>> nodes, const std::vector<std::string>& lines) {
     std::vector<std::string> elements = quads;

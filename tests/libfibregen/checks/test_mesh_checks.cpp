@@ -153,7 +153,7 @@ Network two_plates(double gap) {
   m.curves.clear();
   std::vector<std::string> warnings;
   check_and_repair_mesh(m, "m", warnings);
-  return build_network(m, parse_fibregen_config(R"({"surfaces": {"*": {"E": 1e6, "thickness": 1e-4}}})", "c"),
+  return build_network(m, parse_fibregen_config(R"({"unit": "m", "surfaces": {"*": {"E": 1e6, "thickness": 1e-4}}})", "c"),
                        warnings);
 }
 
@@ -173,7 +173,7 @@ TEST(GapCheck, SkipsRegionsThatSharePoints) {
   m.surface_names = {"a", "b"};
   m.quad_surface = {0, 1};  // joined along one edge: its midpoint is shared
   std::vector<std::string> warnings;
-  const Network n = build_network(m, parse_fibregen_config(R"({"surfaces": {"*": {"E": 1, "thickness": 1}}})", "c"),
+  const Network n = build_network(m, parse_fibregen_config(R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}}})", "c"),
                                   warnings);
   EXPECT_TRUE(region_gaps(n).empty());
 }

@@ -254,7 +254,7 @@ TEST(BuildNetwork, MaterialsFollowExactNamesBeforeGlobs) {
   mesh.surface_names = {"anterior", "posterior"};
   mesh.quad_surface = {0, 1};
   const FibregenConfig c = parse_fibregen_config(
-      R"({"surfaces": {"*": {"E": 1, "thickness": 1}, "anterior": {"E": 2, "thickness": 3, "material": "stiff"}}})",
+      R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}, "anterior": {"E": 2, "thickness": 3, "material": "stiff"}}})",
       "c.json");
   const Network n = build(mesh, c);
   ASSERT_EQ(n.regions.size(), 2u);
@@ -274,14 +274,14 @@ void expect_error(const QuadMesh& mesh, const std::string& cfg, const std::strin
 
 TEST(BuildNetwork, ConfigErrorsNameTheGroup) {
   const QuadMesh mesh = test::grid_mesh(2, 2, 1, 1);
-  expect_error(mesh, R"({"surfaces": {"anterior": {"E": 1, "thickness": 1}}})", "'anterior'");
-  expect_error(mesh, R"({"surfaces": {"post*": {"E": 1, "thickness": 1}}})", "no material for surface 'leaflet'");
-  expect_error(mesh, R"({"surfaces": {"*": {"E": 1, "thickness": 1}}, "chords": {"chord_9": {"E": 1, "area": 1}}})",
+  expect_error(mesh, R"({"unit": "m", "surfaces": {"anterior": {"E": 1, "thickness": 1}}})", "'anterior'");
+  expect_error(mesh, R"({"unit": "m", "surfaces": {"post*": {"E": 1, "thickness": 1}}})", "no material for surface 'leaflet'");
+  expect_error(mesh, R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}}, "chords": {"chord_9": {"E": 1, "area": 1}}})",
                "no curve named 'chord_9'");
-  expect_error(mesh, R"({"surfaces": {"*": {"E": 1, "thickness": 1}}, "tethers": {"rim": {"stiffness": 1}}})",
+  expect_error(mesh, R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}}, "tethers": {"rim": {"stiffness": 1}}})",
                "no group named 'rim'");
   std::vector<std::string> warnings;
-  build(mesh, parse_fibregen_config(R"({"surfaces": {"*": {"E": 1, "thickness": 1}}, "tethers": {"pap*": {"stiffness": 1}}})", "c.json"),
+  build(mesh, parse_fibregen_config(R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}}, "tethers": {"pap*": {"stiffness": 1}}})", "c.json"),
         &warnings);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("\"pap*\" matches no group"), std::string::npos) << warnings[0];
@@ -293,7 +293,7 @@ TEST(BuildNetwork, TetherOnALeafletNodeWarnsThatItHoldsNoPoint) {
   QuadMesh mesh = test::grid_mesh(2, 2, 1, 1);
   mesh.points = {{"corner", {0}}};
   std::vector<std::string> warnings;
-  const Network n = build(mesh, parse_fibregen_config(R"({"surfaces": {"*": {"E": 1, "thickness": 1}},
+  const Network n = build(mesh, parse_fibregen_config(R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}},
       "tethers": {"corner": {"stiffness": 5}, "bottom": {"stiffness": 7}}})", "c.json"), &warnings);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("group 'corner' holds no network point"), std::string::npos) << warnings[0];
@@ -302,7 +302,7 @@ TEST(BuildNetwork, TetherOnALeafletNodeWarnsThatItHoldsNoPoint) {
 
 TEST(BuildNetwork, ChordErrorsNameTheChord) {
   QuadMesh mesh = test::grid_mesh(2, 2, 1, 1);
-  const std::string cfg = R"({"surfaces": {"*": {"E": 1, "thickness": 1}}, "chords": {"c*": {"E": 1, "area": 1}}})";
+  const std::string cfg = R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1}}, "chords": {"c*": {"E": 1, "area": 1}}})";
   // Two separate pieces: edges 0-1 and 7-8.
   mesh.curves = {{"c_broken", {{0, 1}, {7, 8}}}};
   expect_error(mesh, cfg, "chord 'c_broken' (chords.\"c*\"): is not one connected path");
@@ -344,14 +344,15 @@ TEST(FibregenConfig, ParsesAndRejects) {
       EXPECT_EQ(std::string(e.what()).rfind("bad.json: ", 0), 0u) << e.what();
     }
   };
-  fails_with(R"({"surfaces": {}, "colour": 1})", "colour: unknown key");
-  fails_with(R"({"surfaces": {"a": {"E": 1, "thickness": 1, "nu": 0.3}}})", "surfaces.\"a\".nu: unknown key");
-  fails_with(R"({"surfaces": {"a": {"thickness": 1}}})", "surfaces.\"a\".E: missing");
-  fails_with(R"({"surfaces": {"a": {"E": -1, "thickness": 1}}})", "surfaces.\"a\".E: expected a number > 0, got -1");
+  fails_with(R"({"unit": "m", "surfaces": {}, "colour": 1})", "colour: unknown key");
+  fails_with(R"({"unit": "m", "surfaces": {"a": {"E": 1, "thickness": 1, "nu": 0.3}}})", "surfaces.\"a\".nu: unknown key");
+  fails_with(R"({"unit": "m", "surfaces": {"a": {"thickness": 1}}})", "surfaces.\"a\".E: missing");
+  fails_with(R"({"unit": "m", "surfaces": {"a": {"E": -1, "thickness": 1}}})", "surfaces.\"a\".E: expected a number > 0, got -1");
   fails_with(R"({"unit": "inch", "surfaces": {}})", "unit: expected one of");
-  fails_with(R"({"chords": {}})", "surfaces: missing");
-  fails_with(R"({"surfaces": {}, "tethers": {"a": {"stiffness": "big"}}})", "tethers.\"a\".stiffness: expected a number");
-  fails_with(R"({"surfaces": )", "not valid JSON");
+  fails_with(R"({"unit": "m", "chords": {}})", "surfaces: missing");
+  fails_with(R"({"surfaces": {"a": {"E": 1, "thickness": 1}}})", "unit: missing");  // no guessed unit
+  fails_with(R"({"unit": "m", "surfaces": {}, "tethers": {"a": {"stiffness": "big"}}})", "tethers.\"a\".stiffness: expected a number");
+  fails_with(R"({"unit": "m", "surfaces": )", "not valid JSON");
 }
 
 // ---- bending beams (issue 8) ----------------------------------------------------------------
@@ -381,7 +382,7 @@ TEST(BuildNetworkBeams, FlatGridCountsStiffnessAndStraightRest) {
   const double k_y = D * hx / std::pow(hy / 2, 3), k_x = D * hy / std::pow(hx / 2, 3);
   const QuadMesh mesh = test::grid_mesh(4, 3, hx, hy);
   const Network n = build(mesh, parse_fibregen_config(
-      R"({"surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4, "bending": 2}}})", "test.json"));
+      R"({"unit": "m", "surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4, "bending": 2}}})", "test.json"));
   ASSERT_EQ(n.beams.size(), 41u);
   int element_beams = 0;
   double max_rest = 0, max_stiffness_error = 0;
@@ -412,7 +413,7 @@ TEST(BuildNetworkBeams, BendingZeroOrUnsetGivesNoBeams) {
   const QuadMesh mesh = test::grid_mesh(3, 2, 1e-3, 1e-3);
   EXPECT_TRUE(build(mesh, config()).beams.empty());
   const Network n = build(mesh, parse_fibregen_config(
-      R"({"surfaces": {"*": {"E": 1, "thickness": 1, "bending": 0, "bending_rest": "flat"}}})", "test.json"));
+      R"({"unit": "m", "surfaces": {"*": {"E": 1, "thickness": 1, "bending": 0, "bending_rest": "flat"}}})", "test.json"));
   EXPECT_TRUE(n.beams.empty());
   EXPECT_EQ(summary_lines(n, summarize_network(n))[0].find("beams"), std::string::npos);
 }
@@ -424,7 +425,7 @@ TEST(BuildNetworkBeams, CrossBeamToARegionWithoutBendingHasHalfTheModulus) {
   mesh.surface_names = {"anterior", "posterior"};
   mesh.quad_surface = {0, 1};
   const Network n = build(mesh, parse_fibregen_config(
-      R"({"surfaces": {"anterior": {"E": 12, "thickness": 1, "bending": 1, "bending_rest": "flat"},
+      R"({"unit": "m", "surfaces": {"anterior": {"E": 12, "thickness": 1, "bending": 1, "bending_rest": "flat"},
                        "posterior": {"E": 12, "thickness": 1}}})", "c.json"));
   ASSERT_EQ(n.beams.size(), 3u);
   const double EI = 12.0 / 12 * 1 * 1;  // D = E h^3 / 12 = 1, width = A / l = 1
@@ -446,7 +447,7 @@ TEST(BuildNetworkBeams, CylinderInitialRestCurvatureAndFlat) {
   const int nc = 32, nz = 3;
   const double R = 5e-3, H = 6e-3, ds = R * std::sin(std::numbers::pi / nc);
   const QuadMesh mesh = test::cylinder_mesh(nc, nz, R, H);
-  const std::string cfg = R"({"surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4, "bending": 1, "bending_rest": ")";
+  const std::string cfg = R"({"unit": "m", "surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4, "bending": 1, "bending_rest": ")";
   const Network n = build(mesh, parse_fibregen_config(cfg + R"(initial"}}})", "test.json"));
   // 2 per element, the n (nz - 1) interior circumferential edges, all n nz axial edges (the seam too).
   ASSERT_EQ(n.beams.size(), static_cast<std::size_t>(2 * nc * nz + nc * (nz - 1) + nc * nz));
@@ -522,7 +523,7 @@ TEST(BuildNetworkBeams, UnstructuredMeshesCountAndFrameRoundTrip) {
     std::size_t interior = 0;
     for (const auto& [edge, count] : quads_of_edge) interior += count == 2;
     const Network n = build(mesh, parse_fibregen_config(
-        R"({"surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4, "bending": 1}}})", "test.json"));
+        R"({"unit": "m", "surfaces": {"*": {"E": 5.4e6, "thickness": 1e-4, "bending": 1}}})", "test.json"));
     ASSERT_EQ(n.beams.size(), 2 * n.elements.size() + interior);
     double frame_error = 0, stiffness_error = 0, max_C = 0;
     for (std::size_t b = 0; b < n.beams.size(); ++b) {
@@ -550,7 +551,7 @@ TEST(BuildNetworkBeams, UnstructuredMeshesCountAndFrameRoundTrip) {
 
 TEST(BuildNetworkBeams, ConfigKeysParseRoundTripAndReject) {
   const FibregenConfig c = parse_fibregen_config(
-      R"({"surfaces": {"a": {"E": 1, "thickness": 1, "bending": 0.5, "bending_rest": "flat"}, "*": {"E": 1, "thickness": 1}}})",
+      R"({"unit": "m", "surfaces": {"a": {"E": 1, "thickness": 1, "bending": 0.5, "bending_rest": "flat"}, "*": {"E": 1, "thickness": 1}}})",
       "b.json");
   EXPECT_EQ(c.surfaces[0].bending, 0.5);
   EXPECT_EQ(c.surfaces[0].bending_rest, BendingRest::flat);
@@ -560,7 +561,7 @@ TEST(BuildNetworkBeams, ConfigKeysParseRoundTripAndReject) {
   EXPECT_NE(resolved.find(R"("bending":0.5,"bending_rest":"flat")"), std::string::npos) << resolved;
   EXPECT_EQ(resolved_config_json(parse_fibregen_config(resolved, "r.json")), resolved);
   auto fails_with = [](const std::string& surface, const std::string& needle) {
-    const std::string text = R"({"surfaces": {"a": {"E": 1, "thickness": 1, )" + surface + "}}}";
+    const std::string text = R"({"unit": "m", "surfaces": {"a": {"E": 1, "thickness": 1, )" + surface + "}}}";
     try {
       parse_fibregen_config(text, "bad.json");
       ADD_FAILURE() << "accepted: " << text;
