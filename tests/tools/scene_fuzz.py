@@ -38,6 +38,30 @@ def build_network(tools: Path, work: Path) -> Path:
     return net
 
 
+def judge(cmd, leftover):
+    """Runs cmd; returns (what is wrong or None, whether it failed cleanly, stderr). leftover()
+    says what a failed run left behind that it should not have (None if nothing)."""
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    except subprocess.TimeoutExpired:
+        return "no exit within 120 s", False, ""
+    if r.returncode not in (0, 1):
+        return f"exit code {r.returncode}", False, r.stderr
+    if r.returncode == 0:
+        return None, False, r.stderr
+    if not r.stderr.strip():
+        return "exit 1 with nothing on stderr", True, r.stderr
+    return leftover(), True, r.stderr
+
+
+def report(bad, kind, run, change, why, stderr):
+    if why:
+        bad.append(f"{kind} {change}: {why}; stderr: {stderr.strip()[-300:]}")
+    elif run % 20 == 0:
+        last = (stderr.strip().splitlines() or ["(no message)"])[-1]
+        print(f"{kind} {run:3d}: {change}: {last[:150]}")
+
+
 def fuzz_config(tools: Path, work: Path, runs: int, rng) -> list:
     """fibregen on mutated configs: the problems found (empty if none)."""
     bad, refused = [], 0
@@ -46,26 +70,10 @@ def fuzz_config(tools: Path, work: Path, runs: int, rng) -> list:
         file, net = work / "config.json", work / "fuzz_net.json"
         file.write_text(json.dumps(cfg))
         net.unlink(missing_ok=True)
-        try:
-            r = subprocess.run([tools / "fibregen", work / "square.msh", "--config", file, "--output", net, "--quiet"],
-                               capture_output=True, text=True, timeout=120)
-        except subprocess.TimeoutExpired:
-            bad.append(f"config {change}: no exit within 120 s")
-            continue
-        why = None
-        if r.returncode not in (0, 1):
-            why = f"exit code {r.returncode}"
-        elif r.returncode == 1:
-            refused += 1
-            if not r.stderr.strip():
-                why = "exit 1 with nothing on stderr"
-            elif net.exists():
-                why = "a network file written by a failed run"
-        if why:
-            bad.append(f"config {change}: {why}; stderr: {r.stderr.strip()[-300:]}")
-        elif run % 20 == 0:
-            last = (r.stderr.strip().splitlines() or ["(built)"])[-1]
-            print(f"config {run:3d}: {change}: exit {r.returncode}: {last[:150]}")
+        why, clean, err = judge([tools / "fibregen", work / "square.msh", "--config", file, "--output", net, "--quiet"],
+                                lambda: "a network file written by a failed run" if net.exists() else None)
+        refused += clean
+        report(bad, "config", run, change, why, err)
     print(f"{runs} mutated fibregen configs: {runs - refused} built, {refused} refused, {len(bad)} bad")
     return bad
 
@@ -107,6 +115,17 @@ def mutate(scene, rng):
     return s, f"{'.'.join(map(str, path))} = {json.dumps(value)}"
 
 
+def failed_run_leftover(out: Path):
+    """A failed ibsolve run may leave a results folder only with a run.json that says so."""
+    if not out.exists():
+        return None
+    try:
+        status = json.loads((out / "run.json").read_text()).get("status")
+    except (OSError, ValueError):
+        status = None
+    return None if status == "failed" else f"a results folder without a run.json that says it failed ({status})"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--tools", type=Path, required=True)
@@ -127,30 +146,9 @@ def main():
         shutil.rmtree(out, ignore_errors=True)
         cmd = [a.tools / "ibsolve", file, "-o", out, "-q", "--stop-after", "2", "--wisdom", "none",
                "--fft-planning", "estimate"]
-        try:
-            r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
-        except subprocess.TimeoutExpired:
-            bad.append(f"{change}: no exit within 120 s")
-            continue
-        why = None
-        if r.returncode not in (0, 1):
-            why = f"exit code {r.returncode}"
-        elif r.returncode == 1:
-            failed += 1
-            if not r.stderr.strip():
-                why = "exit 1 with nothing on stderr"
-            elif out.exists():
-                try:
-                    status = json.loads((out / "run.json").read_text()).get("status")
-                except (OSError, ValueError):
-                    status = None
-                if status != "failed":
-                    why = f"a results folder without a run.json that says it failed ({status})"
-        if why:
-            bad.append(f"{change}: {why}; stderr: {r.stderr.strip()[-300:]}")
-        elif run % 20 == 0:
-            last = (r.stderr.strip().splitlines() or ["(ran)"])[-1]
-            print(f"run {run:3d}: {change}: exit {r.returncode}: {last[:150]}")
+        why, clean, err = judge(cmd, lambda: failed_run_leftover(out))
+        failed += clean
+        report(bad, "scene", run, change, why, err)
     print(f"{a.runs} mutated scenes: {a.runs - failed} ran, {failed} refused or failed cleanly, {len(bad)} bad")
     bad += fuzz_config(a.tools, a.work, a.config_runs, rng)
     for b in bad:
