@@ -47,6 +47,7 @@ class Parser {
     if (!v.is_number()) fail(at, fmt::format("expected a number > 0, got {}", v.dump()));
     const double x = v.get<double>();
     if (!(x > 0.0) || !std::isfinite(x)) fail(at, fmt::format("expected a number > 0, got {}", v.dump()));
+    if (x > largest) fail(at, fmt::format("expected a number <= {:g}, got {}", largest, v.dump()));
     return x;
   }
 
@@ -57,8 +58,14 @@ class Parser {
     if (!v.is_number()) fail(at, fmt::format("expected a number >= 0, got {}", v.dump()));
     const double x = v.get<double>();
     if (!(x >= 0.0) || !std::isfinite(x)) fail(at, fmt::format("expected a number >= 0, got {}", v.dump()));
+    if (x > largest) fail(at, fmt::format("expected a number <= {:g}, got {}", largest, v.dump()));
     return x;
   }
+
+  // Every number of a config is a modulus, a length, an area, a stiffness or a factor; none
+  // of them is meaningful beyond 1e15 in SI (or the mesh's unit), and products of a few
+  // (E h^3 / 12 times the bending factor: the beams' stiffness) must stay finite.
+  static constexpr double largest = 1.0e15;
 
   std::string string(const Json& object, const std::string& path, const char* key, std::string fallback) const {
     if (!object.contains(key)) return fallback;

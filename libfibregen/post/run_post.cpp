@@ -62,9 +62,13 @@ PointRange point_range(const PostOptions& o, const Network& net) {
       throw InputError(fmt::format("--structure {}: {} lists {} structures", chosen, file.string(), list.size()));
   } else {
     std::error_code ec;
+    for (std::size_t i = 0; i < list.size(); ++i)
+      if (!list[i].is_object() || !list[i].contains("network") || !list[i]["network"].is_string())
+        throw InputError(fmt::format("{}: structures[{}]: an object with \"network\" (a path) expected, got {}",
+                                     file.string(), i, list[i].dump()));
     for (int pass = 0; pass < 2 && chosen < 0; ++pass)  // the same file, then the same name
       for (std::size_t i = 0; i < list.size(); ++i) {
-        const fs::path p = list[i].value("network", std::string());
+        const fs::path p = list[i]["network"].get<std::string>();
         const bool same = pass == 0 ? fs::equivalent(p, o.network, ec) : p.filename() == o.network.filename();
         if (same && chosen < 0) chosen = static_cast<int>(i);
       }
@@ -78,9 +82,17 @@ PointRange point_range(const PostOptions& o, const Network& net) {
     r.count = list[chosen].at("points").get<Index>();
     r.total = j.at("points").get<Index>();
     if (list[chosen].contains("rotation") && list[chosen].contains("translate")) {
+      const auto& R = list[chosen]["rotation"];
+      const auto& t = list[chosen]["translate"];
+      auto three_numbers = [](const nlohmann::json& v) {
+        return v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), [](const auto& x) { return x.is_number(); });
+      };
+      if (!three_numbers(t) || !R.is_array() || R.size() != 3 || !std::all_of(R.begin(), R.end(), three_numbers))
+        throw InputError(fmt::format("{}: structures[{}]: rotation (3 rows of 3 numbers) and translate (3 numbers) "
+                                     "expected, got {} and {}", file.string(), chosen, R.dump(), t.dump()));
       for (int a = 0; a < 3; ++a) {
-        r.translate[a] = list[chosen]["translate"].at(a).get<double>();
-        for (int b = 0; b < 3; ++b) r.rotation(a, b) = list[chosen]["rotation"].at(a).at(b).get<double>();
+        r.translate[a] = t[a].get<double>();
+        for (int b = 0; b < 3; ++b) r.rotation(a, b) = R[a][b].get<double>();
       }
       r.placement_known = true;
     }

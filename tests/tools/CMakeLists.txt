@@ -16,7 +16,7 @@ ib_add_test(NAME test_ibsolve_cli_slow SOURCES test_ibsolve_cli.cpp LIBS ib_test
 target_compile_definitions(test_ibsolve_cli_slow PRIVATE IBSOLVE_EXE="$<TARGET_FILE:ibsolve>" IB_SLOW_CASES)
 add_dependencies(test_ibsolve_cli_slow ibsolve)
 # end ibsolve (issue 4)
-# ibsolve on randomly mutated scenes and fibregen on mutated configs (tests/tools/scene_fuzz.py,
+# ibsolve on randomly mutated scenes, fibregen on mutated configs, ibpost on damaged results (tests/tools/scene_fuzz.py,
 # ~6 s): no crash, no hang, a
 # message on stderr, no half-written results.
 find_program(IB_FUZZ_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -24,6 +24,6 @@ find_program(IB_FUZZ_GMSH gmsh)
 if(IB_FUZZ_PYTHON AND IB_FUZZ_GMSH)
   add_test(NAME tools.scene_fuzz
            COMMAND "${IB_FUZZ_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/scene_fuzz.py" --tools "$<TARGET_FILE_DIR:ibsolve>"
-                   --work "${CMAKE_CURRENT_BINARY_DIR}/scene_fuzz" --runs 200 --config-runs 100 --seed 1)
+                   --work "${CMAKE_CURRENT_BINARY_DIR}/scene_fuzz" --runs 200 --config-runs 100 --post-runs 60 --seed 3)
   set_tests_properties(tools.scene_fuzz PROPERTIES LABELS unit TIMEOUT 300)
 endif()

@@ -7,7 +7,9 @@ value replaced by a number out of range, a wrong type, an empty array or object.
 end with exit code 0 or 1 (never a signal, never a hang), a failure must say what went wrong
 on stderr, and a failed run must leave either no results folder or a complete run.json that
 says it failed (no half-written output). Then the same for fibregen's config (--config-runs):
-exit 0 or 1, a message on stderr, and no network file after a failure.
+exit 0 or 1, a message on stderr, and no network file after a failure; and for ibpost
+(--post-runs) on a results folder whose run.json is mutated or one of whose frame files is cut
+short or has a byte changed: exit 0 or 1, a message on stderr, no post folder after a failure.
 
     tests/tools/scene_fuzz.py --tools build/tools --work /tmp/fuzz --runs 120 --config-runs 60 --seed 1
 """
@@ -38,9 +40,10 @@ def build_network(tools: Path, work: Path) -> Path:
     return net
 
 
-def judge(cmd, leftover):
-    """Runs cmd; returns (what is wrong or None, whether it failed cleanly, stderr). leftover()
-    says what a failed run left behind that it should not have (None if nothing)."""
+def judge(cmd, leftover, names):
+    """Runs cmd; returns (what is wrong or None, whether it failed cleanly, stderr). A failure
+    must say why on stderr, naming one of the files `names`; leftover() says what a failed run
+    left behind that it should not have (None if nothing)."""
     try:
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
     except subprocess.TimeoutExpired:
@@ -51,6 +54,8 @@ def judge(cmd, leftover):
         return None, False, r.stderr
     if not r.stderr.strip():
         return "exit 1 with nothing on stderr", True, r.stderr
+    if not any(str(n) in r.stderr for n in names):
+        return "the message names none of the input files", True, r.stderr
     return leftover(), True, r.stderr
 
 
@@ -71,10 +76,50 @@ def fuzz_config(tools: Path, work: Path, runs: int, rng) -> list:
         file.write_text(json.dumps(cfg))
         net.unlink(missing_ok=True)
         why, clean, err = judge([tools / "fibregen", work / "square.msh", "--config", file, "--output", net, "--quiet"],
-                                lambda: "a network file written by a failed run" if net.exists() else None)
+                                lambda: "a network file written by a failed run" if net.exists() else None, [file])
         refused += clean
         report(bad, "config", run, change, why, err)
     print(f"{runs} mutated fibregen configs: {runs - refused} built, {refused} refused, {len(bad)} bad")
+    return bad
+
+
+def fuzz_post(tools: Path, work: Path, net: Path, base_scene, runs: int, rng) -> list:
+    """ibpost on a results folder with its run.json mutated or a frame file damaged: the
+    problems found (empty if none). A failure must leave no post folder."""
+    good = work / "post_base"
+    file = work / "post_scene.json"
+    file.write_text(json.dumps(base_scene))
+    subprocess.run([tools / "ibsolve", file, "-o", good, "-q", "--wisdom", "none", "--fft-planning", "estimate"],
+                   check=True, capture_output=True)
+    run_json = json.loads((good / "run.json").read_text())
+    frames = sorted((good / "frames").glob("frame_*.bin"))
+    bad, refused = [], 0
+    for run in range(runs):
+        res = work / "post_results"
+        shutil.rmtree(res, ignore_errors=True)
+        shutil.copytree(good, res)
+        if run % 2 == 0:
+            mutated, change = mutate(run_json, rng)
+            (res / "run.json").write_text(json.dumps(mutated))
+            change = "run.json " + change
+        else:
+            frame = res / "frames" / rng.choice(frames).name
+            data = bytearray(frame.read_bytes())
+            where = rng.randrange(len(data))
+            if rng.random() < 0.5:
+                data = data[:where]
+                change = f"{frame.name} cut to {where} bytes"
+            else:
+                data[where] = rng.randrange(256)
+                change = f"{frame.name} byte {where} changed"
+            frame.write_bytes(bytes(data))
+        post = work / "post_out"
+        shutil.rmtree(post, ignore_errors=True)
+        why, clean, err = judge([tools / "ibpost", net, res, "--frames", "all", "--no-plots", "-o", post, "-q"],
+                                lambda: "a post folder written by a failed run" if post.exists() else None, [res, net])
+        refused += clean
+        report(bad, "post", run, change, why, err)
+    print(f"{runs} damaged results folders: {runs - refused} processed, {refused} refused, {len(bad)} bad")
     return bad
 
 
@@ -132,12 +177,14 @@ def main():
     ap.add_argument("--work", type=Path, required=True)
     ap.add_argument("--runs", type=int, default=120)
     ap.add_argument("--config-runs", type=int, default=0)
+    ap.add_argument("--post-runs", type=int, default=0)
     ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
     shutil.rmtree(a.work, ignore_errors=True)
     a.work.mkdir(parents=True)
     rng = random.Random(a.seed)
-    bases = scenes(build_network(a.tools, a.work))
+    net = build_network(a.tools, a.work)
+    bases = scenes(net)
     bad, failed = [], 0
     for run in range(a.runs):
         scene, change = mutate(bases[run % len(bases)], rng)
@@ -146,11 +193,13 @@ def main():
         shutil.rmtree(out, ignore_errors=True)
         cmd = [a.tools / "ibsolve", file, "-o", out, "-q", "--stop-after", "2", "--wisdom", "none",
                "--fft-planning", "estimate"]
-        why, clean, err = judge(cmd, lambda: failed_run_leftover(out))
+        why, clean, err = judge(cmd, lambda: failed_run_leftover(out), [file])
         failed += clean
         report(bad, "scene", run, change, why, err)
     print(f"{a.runs} mutated scenes: {a.runs - failed} ran, {failed} refused or failed cleanly, {len(bad)} bad")
     bad += fuzz_config(a.tools, a.work, a.config_runs, rng)
+    if a.post_runs:
+        bad += fuzz_post(a.tools, a.work, net, bases[0], a.post_runs, rng)
     for b in bad:
         print("BAD", b)
     sys.exit(1 if bad else 0)

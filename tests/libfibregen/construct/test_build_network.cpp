@@ -351,6 +351,8 @@ TEST(FibregenConfig, ParsesAndRejects) {
   fails_with(R"({"unit": "inch", "surfaces": {}})", "unit: expected one of");
   fails_with(R"({"unit": "m", "chords": {}})", "surfaces: missing");
   fails_with(R"({"surfaces": {"a": {"E": 1, "thickness": 1}}})", "unit: missing");  // no guessed unit
+  // Too large to mean anything, and E h^3 / 12 of it would overflow the beams' stiffness.
+  fails_with(R"({"unit": "m", "surfaces": {"a": {"E": 1, "thickness": 1e300}}})", "surfaces.\"a\".thickness: expected a number <= 1e+15");
   fails_with(R"({"unit": "m", "surfaces": {}, "tethers": {"a": {"stiffness": "big"}}})", "tethers.\"a\".stiffness: expected a number");
   fails_with(R"({"unit": "m", "surfaces": )", "not valid JSON");
 }
