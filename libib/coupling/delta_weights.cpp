@@ -68,7 +68,7 @@ void detail::check_kernel_fits(const Grid& grid, KernelType kernel, const char* 
 }
 
 void compute_weights(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd& X,
-                     ThreadPool& pool, DeltaWeights& weights, SpreadStrategy strategy, bool for_spreading) {
+                     ThreadPool& pool, DeltaWeights& weights, SpreadStrategy strategy) {
   if (X.cols() > Index(INT32_MAX)) throw std::invalid_argument("compute_weights: too many points");
   const int S = kernel_support(kernel);
   detail::check_kernel_fits(grid, kernel, "compute_weights");
@@ -79,7 +79,7 @@ void compute_weights(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd
   with_kernel(kernel, [&](auto k) {
     compute_point_weights<decltype(k)>(grid, X, pool, weights);
   });
-  if (pool.size() > 1 && strategy == SpreadStrategy::colouring && for_spreading) {
+  if (pool.size() > 1 && strategy == SpreadStrategy::colouring) {
     build_colouring(grid, S, X.cols(), weights);
   } else {
     weights.order.clear();

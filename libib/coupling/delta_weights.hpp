@@ -45,12 +45,11 @@ struct DeltaWeights {
 };
 
 // Weights of the points X (3 x #points, [m], anywhere: positions are wrapped into the box)
-// for the given kernel. The colouring schedule is built only when pool.size() > 1 and
-// `for_spreading`: weights that are only interpolated with can skip it, ~4 ns per point on 2
-// threads (docs/benchmarks.md; a spread with them runs on one thread), or not be stored at
-// all (interpolate_at in spread_interpolate.hpp, what the integrator does at X^n).
+// for the given kernel. The colouring schedule is built only when pool.size() > 1. Weights
+// that are only interpolated with once need not be stored at all: interpolate_at in
+// spread_interpolate.hpp (what the integrator does at X^n).
 void compute_weights(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd& X,
                      ThreadPool& pool, DeltaWeights& weights,
-                     SpreadStrategy strategy = SpreadStrategy::colouring, bool for_spreading = true);
+                     SpreadStrategy strategy = SpreadStrategy::colouring);
 
 }  // namespace ib

@@ -52,6 +52,13 @@ void interpolate_point(const double* w, const std::int32_t* idx, const std::arra
   for (int m = 0; m < NC; ++m) out[m] = (wx * acc[m]).sum();
 }
 
+// interpolate_point with the instantiation the point's x-stencil needs.
+template <int S, int NC>
+void interpolate_one(const double* w, const std::int32_t* idx, const std::array<const double*, NC>& q, double* out) {
+  if (contiguous_x<S>(idx)) interpolate_point<S, NC, true>(w, idx, q, out);
+  else interpolate_point<S, NC, false>(w, idx, q, out);
+}
+
 // f_m(node(a, b, c)) += w_x[a] w_y[b] w_z[c] F_m: the adjoint of interpolate_point.
 template <int S, bool Contiguous>
 void spread_point(const double* w, const std::int32_t* idx, const double (&F)[3],
@@ -87,8 +94,7 @@ void interpolate_points(const DeltaWeights& W, const std::array<const double*, N
     const double* w = W.w.data() + 3 * S * p;
     const std::int32_t* idx = W.idx.data() + 3 * S * p;
     double value[NC];
-    if (contiguous_x<S>(idx)) interpolate_point<S, NC, true>(w, idx, q, value);
-    else interpolate_point<S, NC, false>(w, idx, q, value);
+    interpolate_one<S, NC>(w, idx, q, value);
     for (int m = 0; m < NO; ++m) out[NO * p + m] = Mean ? 0.5 * (value[m] + value[m + NO]) : value[m];
     if constexpr (Mean)
       if (out_second)
@@ -145,12 +151,7 @@ void interpolate_at_all(const Grid& grid, const Eigen::Matrix3Xd& X, const std::
         finite.store(false, std::memory_order_relaxed);
         continue;
       }
-      for (Index p = 0; p < n; ++p) {
-        const double* wp = w + 3 * S * p;
-        const std::int32_t* ip = idx + 3 * S * p;
-        if (contiguous_x<S>(ip)) interpolate_point<S, NC, true>(wp, ip, q, out + NC * (b0 + p));
-        else interpolate_point<S, NC, false>(wp, ip, q, out + NC * (b0 + p));
-      }
+      for (Index p = 0; p < n; ++p) interpolate_one<S, NC>(w + 3 * S * p, idx + 3 * S * p, q, out + NC * (b0 + p));
     }
   });
   if (!finite.load())

@@ -118,15 +118,17 @@ struct IbIntegrator::Impl {
     for (std::size_t q = 0; q < ids.size(); ++q) out.col(Index(q)) = A.col(ids[q]);
   }
 
+  // The moving points of X: X itself when every point moves, else gathered into X_gather.
+  const Eigen::Matrix3Xd& moving_points(const Eigen::Matrix3Xd& X) {
+    if (all_move()) return X;
+    gather(X, moving, X_gather);
+    return X_gather;
+  }
+
   // Weights of the moving points of X, with the spreading schedule.
   void moving_weights(const Eigen::Matrix3Xd& X, DeltaWeights& w) {
     PhaseTimer timer(times.weights);
-    const Eigen::Matrix3Xd* P = &X;
-    if (!all_move()) {
-      gather(X, moving, X_gather);
-      P = &X_gather;
-    }
-    compute_weights(grid, params.kernel, *P, pool, w);
+    compute_weights(grid, params.kernel, moving_points(X), pool, w);
   }
 
   void ensure_fixed_weights(const Eigen::Matrix3Xd& X) {
@@ -184,12 +186,7 @@ struct IbIntegrator::Impl {
   // (interpolate_at: they are needed for nothing else). Timed as interpolation.
   void interpolate_moving(const Eigen::Matrix3Xd& X, const VectorField& u, Eigen::Matrix3Xd& out) {
     PhaseTimer timer(times.interpolate);
-    const Eigen::Matrix3Xd* P = &X;
-    if (!all_move()) {
-      gather(X, moving, X_gather);
-      P = &X_gather;
-    }
-    interpolate_at(grid, params.kernel, *P, u, pool, out);
+    interpolate_at(grid, params.kernel, moving_points(X), u, pool, out);
   }
 
   // X_out = X + c U on the moving points (fixed points keep X).
