@@ -252,6 +252,14 @@ TEST_F(IbpostCli, ExportNetworkUndoesTheScenesPlacement) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_LT((read_network(root / "e.json").points - f.points).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_NE(r.errors.find("does not record the structures' placement"), std::string::npos) << r.output;
+
+  // A placement of the wrong shape: refused, naming run.json.
+  run["structures"][0]["rotation"] = nlohmann::json::array();
+  run["structures"][0]["translate"] = {t[0], t[1], t[2]};
+  std::ofstream(results / "run.json") << run.dump();
+  r = ibpost(args, root / "log");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.errors.find("run.json: structures[0]: rotation (3 rows of 3 numbers)"), std::string::npos) << r.output;
 }
 
 TEST_F(IbpostCli, BadInputExitsOneAndWritesNothing) {

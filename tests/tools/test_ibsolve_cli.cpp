@@ -251,6 +251,16 @@ TEST_F(IbsolveCli, RunJsonRecordsThePlacement) {
   const fg::Frame first = fg::read_frame(frames.front().path);
   const Eigen::Matrix3Xd expected = (R * net.points).colwise() + t;
   EXPECT_LT((first.points - expected).cwiseAbs().maxCoeff(), 1e-15);
+
+  // Placed a thousand box lengths away (a wrong translate or unit): refused at setup, naming
+  // the point, with no results folder.
+  s["structures"][0]["translate"] = {0.02, 0.02, 1.0e3};
+  ib::test::write_scene(dir, s);
+  const auto far = ibsolve(scene_arg() + " --fft-planning estimate -q -o " + quoted(dir / "far"), dir);
+  EXPECT_EQ(far.code, 1);
+  EXPECT_NE(far.errors.find("box lengths from the"), std::string::npos) << far.output;
+  EXPECT_NE(far.errors.find("structures[0]"), std::string::npos) << far.output;
+  EXPECT_FALSE(fs::exists(dir / "far"));
 }
 
 TEST_F(IbsolveCli, BlowUpExitsOne) {
