@@ -103,7 +103,7 @@ void interpolate_points(const DeltaWeights& W, const std::array<const double*, N
 }
 
 // Spreading of the points order[q] (or q when order is null), q in [begin, end), with the
-// forces F (3 x #points) times scale = 1 / (hx hy hz).
+// forces F (3 x #points) times scale (the caller's factor / (hx hy hz)).
 template <class Kernel>
 void spread_points(const DeltaWeights& W, const double* F, const std::int32_t* order, Index begin,
                    Index end, double scale, const std::array<double*, 3>& f) {
@@ -160,8 +160,8 @@ void interpolate_at_all(const Grid& grid, const Eigen::Matrix3Xd& X, const std::
 
 template <class Kernel>
 void spread_all(const DeltaWeights& W, const double* F, const Grid& grid, ThreadPool& pool,
-                VectorField& f, std::vector<VectorField>& scratch) {
-  const double scale = 1.0 / grid.cell_volume();
+                VectorField& f, std::vector<VectorField>& scratch, double factor) {
+  const double scale = factor / grid.cell_volume();
   const std::array<double*, 3> out{f[0].data(), f[1].data(), f[2].data()};
   const Index N = W.num_points;
   if (pool.size() == 1 || N == 0) {
@@ -251,11 +251,11 @@ void interpolate_at(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd&
 }
 
 void spread(const DeltaWeights& weights, const Eigen::Matrix3Xd& F, const Grid& grid,
-            ThreadPool& pool, VectorField& f, std::vector<VectorField>& scratch) {
+            ThreadPool& pool, VectorField& f, std::vector<VectorField>& scratch, double scale) {
   if (F.cols() != weights.num_points || f.size() != grid.size())
     throw std::invalid_argument("spread: F has a column per point and f the grid's size");
   with_kernel(weights.kernel, [&](auto k) {
-    spread_all<decltype(k)>(weights, F.data(), grid, pool, f, scratch);
+    spread_all<decltype(k)>(weights, F.data(), grid, pool, f, scratch, scale);
   });
 }
 

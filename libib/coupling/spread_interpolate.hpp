@@ -37,10 +37,11 @@ void interpolate_at(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd&
 void interpolate_at(const Grid& grid, KernelType kernel, const Eigen::Matrix3Xd& X, const ScalarField& q,
                     ThreadPool& pool, Eigen::VectorXd& s);
 
-// f += S F for the forces F (3 x #points) [N] at the points of `weights`.
+// f += scale S F for the forces F (3 x #points) [N] at the points of `weights`. scale
+// folds a factor such as dt / rho into the spread itself (no scaled copy of F).
 // scratch: per-thread grids for SpreadStrategy::buffers (resized as needed; unused
 // otherwise).
 void spread(const DeltaWeights& weights, const Eigen::Matrix3Xd& F, const Grid& grid,
-            ThreadPool& pool, VectorField& f, std::vector<VectorField>& scratch);
+            ThreadPool& pool, VectorField& f, std::vector<VectorField>& scratch, double scale = 1.0);
 
 }  // namespace ib

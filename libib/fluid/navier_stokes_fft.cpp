@@ -86,10 +86,15 @@ namespace {
 
 // The skew-symmetric convective flux of one direction d into component a over n nodes of a
 // row: o += q [u_d (a_p - a_m) + d_p a_p - d_m a_m], with a_p / a_m (d_p / d_m) the values
-// of u_a (u_d) at the +d / -d neighbours. Plain contiguous loops: they vectorise.
+// of u_a (u_d) at the +d / -d neighbours. Plain contiguous loops: they vectorise. With
+// Assign the flux is stored (the row's first direction: no zero fill).
+template <bool Assign = false>
 void add_convective_flux(double* o, const double* dc, const double* dp, const double* dm,
                          const double* ap, const double* am, double q, int n) {
-  for (int i = 0; i < n; ++i) o[i] += q * (dc[i] * (ap[i] - am[i]) + dp[i] * ap[i] - dm[i] * am[i]);
+  for (int i = 0; i < n; ++i) {
+    const double flux = q * (dc[i] * (ap[i] - am[i]) + dp[i] * ap[i] - dm[i] * am[i]);
+    o[i] = Assign ? flux : o[i] + flux;
+  }
 }
 
 // N(u) on the row r of all three components: o[a] points at the row of component a.
@@ -101,12 +106,10 @@ void convection_row(const Grid& g, const VectorField& u, const RowNeighbours& r,
   for (int a = 0; a < 3; ++a) {
     const double* ua = u[a].data();
     double* oa = o[a];
-    std::fill(oa, oa + nx, 0.0);
-    // y and z: the neighbour rows
-    for (int d = 1; d < 3; ++d) {
-      const double* ud = u[d].data();
-      add_convective_flux(oa, ud + r.row, ud + plus[d], ud + minus[d], ua + plus[d], ua + minus[d], q[d], nx);
-    }
+    // y (stored) and z (added): the neighbour rows
+    const double *uy = u[1].data(), *uz = u[2].data();
+    add_convective_flux<true>(oa, uy + r.row, uy + plus[1], uy + minus[1], ua + plus[1], ua + minus[1], q[1], nx);
+    add_convective_flux(oa, uz + r.row, uz + plus[2], uz + minus[2], ua + plus[2], ua + minus[2], q[2], nx);
     // x: interior nodes shifted by one, the two end nodes wrapped
     const double* ar = ua + r.row;
     add_convective_flux(oa + 1, ux + 1, ux + 2, ux, ar + 2, ar, q[0], nx - 2);

@@ -175,8 +175,7 @@ struct IbIntegrator::Impl {
       for (Index q = 0; q < U_fixed.cols(); ++q) U_fixed.col(q) *= -rho / (dt * fixed_overlap[q]);
       F_fixed += U_fixed;
       f.fill(0.0);
-      F_gather = U_fixed / rho;
-      spread(w_fixed, F_gather, grid, pool, f, spread_scratch);
+      spread(w_fixed, U_fixed, grid, pool, f, spread_scratch, 1.0 / rho);
       fluid.add_forced_response(f, dt, u_next);
     }
     times.direct_forcing += seconds_since(start) - (fluid.fft_seconds() - fft_before);
@@ -213,16 +212,13 @@ struct IbIntegrator::Impl {
     {
       PhaseTimer timer(times.spread);
       if (all_move()) {
-        F_gather = F * scale;
-        spread(w_move, F_gather, grid, pool, target, spread_scratch);
+        spread(w_move, F, grid, pool, target, spread_scratch, scale);
       } else {
         gather(F, moving, F_gather);
-        F_gather *= scale;
-        spread(w_move, F_gather, grid, pool, target, spread_scratch);
+        spread(w_move, F_gather, grid, pool, target, spread_scratch, scale);
         if (!holds_fixed()) {  // held points' model forces go to the ground (IbParams)
           gather(F, fixed, F_gather);
-          F_gather *= scale;
-          spread(w_fixed, F_gather, grid, pool, target, spread_scratch);
+          spread(w_fixed, F_gather, grid, pool, target, spread_scratch, scale);
         }
       }
     }
@@ -300,8 +296,7 @@ ScalarField IbIntegrator::pressure(const IbState& s) {
   m.f.fill(0.0);
   m.spread_force(m.f, 1.0 / m.params.density, m.w_moving, s.t, s.u);
   if (m.holds_fixed()) {  // the fixed points' last no-slip forces
-    m.F_gather = m.F_fixed / m.params.density;
-    spread(m.w_fixed, m.F_gather, m.grid, m.pool, m.f, m.spread_scratch);
+    spread(m.w_fixed, m.F_fixed, m.grid, m.pool, m.f, m.spread_scratch, 1.0 / m.params.density);
   }
   if (m.params.convection) {
     m.fluid.convection(s.u, m.N);

@@ -86,6 +86,29 @@ TEST(SpreadInterpolate, SpreadForceSumsToTheLagrangianForce) {
   }
 }
 
+TEST(SpreadInterpolate, ScaleArgumentSpreadsTheScaledForce) {
+  ThreadPool pool(1);
+  const Eigen::Matrix3Xd X = random_points(200, 5);
+  const Eigen::Matrix3Xd F = Eigen::Matrix3Xd::Random(3, 200);
+  DeltaWeights w;
+  compute_weights(grid, KernelType::ib4, X, pool, w);
+  const double scale = 3.7e-4;  // e.g. dt / rho
+  VectorField scaled(grid), reference(grid);
+  std::vector<VectorField> scratch;
+  spread(w, F, grid, pool, scaled, scratch, scale);
+  const Eigen::Matrix3Xd F_scaled = scale * F;
+  spread(w, F_scaled, grid, pool, reference, scratch);
+  double worst = 0.0, largest = 0.0;
+  for (int d = 0; d < 3; ++d)
+    for (Index c = 0; c < grid.size(); ++c) {
+      worst = std::max(worst, std::abs(scaled[d][c] - reference[d][c]));
+      largest = std::max(largest, std::abs(reference[d][c]));
+    }
+  fmt::print("spread(F, scale) against spread(scale F): max difference {:.1e} of max {:.3e}\n", worst, largest);
+  EXPECT_GT(largest, 0.0);
+  EXPECT_LE(worst, 1e-14 * largest);
+}
+
 TEST(SpreadInterpolate, InterpolationIsExactForConstantAndLinearFields) {
   ThreadPool pool(1);
   for (KernelType k : all_kernels) {
