@@ -27,6 +27,16 @@ static_bending_case() {  # as static_case, on the network with bending beams (wh
   solve_and_post scene_static_bending.json static_bending "$out/valve_static_bending.json"
 }
 
+static_two_level_case() {  # as static_case, started from the same valve solved on a 1 mm mesh first
+  [[ -s "$here/scene_static_two_level.json" ]] || { say "no scene_static_two_level.json: no static-two-level case"; return 0; }
+  static_network || return 0
+  mesh "$valve_geo" "$out/valve_static_coarse.msh" mesh_size 1.0 gap 1.5
+  network "$out/valve_static_coarse.msh" fibregen_valve.json "$out/valve_static_coarse.json" \
+    --grid-spacing "$static_spacing" || return 0
+  solve_and_post scene_static_coarse.json static_coarse "$out/valve_static_coarse.json" || return 0
+  solve_and_post scene_static_two_level.json static_two_level "$out/valve_static.json"
+}
+
 quick_case() {  # the static valve network, briefly in fluid: exercises every stage
   static_network || return 0
   solve_and_post scene_quick.json quick "$out/valve_static.json"
@@ -58,9 +68,10 @@ run_valve_cases() {  # run_valve_cases [CASE ...] (default: quick)
       quick) quick_case ;;
       static) static_case ;;
       static-bending) static_bending_case ;;
+      static-two-level) static_two_level_case ;;
       flow1|flow2|flow3|flow4) dynamic_case "$c" ;;
       dynamic) for f in flow1 flow2 flow3 flow4; do dynamic_case "$f"; done ;;
-      *) echo "usage: $0 [quick|static|static-bending|flow1|flow2|flow3|flow4|dynamic ...]" >&2; exit 2 ;;
+      *) echo "usage: $0 [quick|static|static-bending|static-two-level|flow1|flow2|flow3|flow4|dynamic ...]" >&2; exit 2 ;;
     esac
   done
   say "results in ${out}"

@@ -4,6 +4,7 @@
 add_library(fg_network
   network/atomic_file.cpp
   network/frame_io.cpp
+  network/run_structures.cpp
   network/network_io.cpp
   network/network_reader.cpp
   network/network_schema.cpp

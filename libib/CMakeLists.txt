@@ -74,6 +74,7 @@ add_library(ib_run
   run/run_static.cpp
   run/scene_setup.cpp
   run/stable_dt.cpp
+  run/start_from.cpp
   run/state_checkpoint.cpp
 )
 add_library(ib::run ALIAS ib_run)

@@ -7,6 +7,8 @@
 #     quick (default)  2 ms of dynamics of the valve alone in a 44 mm box under a 2 kPa ramp
 #     static           16 kPa closing pressure, structure-only static solve (Section 2.5.1)
 #     static-bending   the same with bending beams, where the example has fibregen_valve_bending.json
+#     static-two-level the static case started from the same valve solved on a 1 mm mesh first
+#                      (where the example has scene_static_two_level.json)
 #     flow1 .. flow4   one cycle of a flow setting in the tube; dynamic: all four
 #
 # Tools are taken from $IB_TOOLS, else from PATH, else from build/tools or build-*/tools of

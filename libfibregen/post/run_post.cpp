@@ -4,6 +4,7 @@
 #include "network/frame_io.hpp"
 #include "network/input_error.hpp"
 #include "network/network_io.hpp"
+#include "network/run_structures.hpp"
 #include "post/elements_csv.hpp"
 #include "post/frame_summary.hpp"
 #include "post/plot_data.hpp"
@@ -46,15 +47,8 @@ PointRange point_range(const PostOptions& o, const Network& net) {
     return r;
   }
   const fs::path file = *o.results / "run.json";
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(std::ifstream(file));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
-  }
-  if (!j.contains("structures") || !j["structures"].is_array() || !j.contains("points"))
-    throw InputError(fmt::format("{}: \"structures\" (array) and \"points\" expected", file.string()));
-  const auto& list = j["structures"];
+  const RunStructures run = read_run_structures(file);
+  const auto& list = run.list;
   int chosen = -1;
   if (o.structure) {
     chosen = *o.structure;
@@ -62,13 +56,9 @@ PointRange point_range(const PostOptions& o, const Network& net) {
       throw InputError(fmt::format("--structure {}: {} lists {} structures", chosen, file.string(), list.size()));
   } else {
     std::error_code ec;
-    for (std::size_t i = 0; i < list.size(); ++i)
-      if (!list[i].is_object() || !list[i].contains("network") || !list[i]["network"].is_string())
-        throw InputError(fmt::format("{}: structures[{}]: an object with \"network\" (a path) expected, got {}",
-                                     file.string(), i, list[i].dump()));
     for (int pass = 0; pass < 2 && chosen < 0; ++pass)  // the same file, then the same name
       for (std::size_t i = 0; i < list.size(); ++i) {
-        const fs::path p = list[i]["network"].get<std::string>();
+        const fs::path& p = list[i].network;
         const bool same = pass == 0 ? fs::equivalent(p, o.network, ec) : p.filename() == o.network.filename();
         if (same && chosen < 0) chosen = static_cast<int>(i);
       }
@@ -77,29 +67,14 @@ PointRange point_range(const PostOptions& o, const Network& net) {
       throw InputError(fmt::format("{}: none of its {} structures is {}; choose one with --structure",
                                    file.string(), list.size(), o.network.string()));
   }
-  try {
-    r.first = list[chosen].at("first_point").get<Index>();
-    r.count = list[chosen].at("points").get<Index>();
-    r.total = j.at("points").get<Index>();
-    if (list[chosen].contains("rotation") && list[chosen].contains("translate")) {
-      const auto& R = list[chosen]["rotation"];
-      const auto& t = list[chosen]["translate"];
-      auto three_numbers = [](const nlohmann::json& v) {
-        return v.is_array() && v.size() == 3 && std::all_of(v.begin(), v.end(), [](const auto& x) { return x.is_number(); });
-      };
-      if (!three_numbers(t) || !R.is_array() || R.size() != 3 || !std::all_of(R.begin(), R.end(), three_numbers))
-        throw InputError(fmt::format("{}: structures[{}]: rotation (3 rows of 3 numbers) and translate (3 numbers) "
-                                     "expected, got {} and {}", file.string(), chosen, R.dump(), t.dump()));
-      for (int a = 0; a < 3; ++a) {
-        r.translate[a] = t[a].get<double>();
-        for (int b = 0; b < 3; ++b) r.rotation(a, b) = R[a][b].get<double>();
-      }
-      r.placement_known = true;
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: structures[{}]: {}", file.string(), chosen, e.what()));
-  }
-  if (r.count != net.num_points() || r.first < 0 || r.first + r.count > r.total)
+  const RunStructure& s = list[static_cast<std::size_t>(chosen)];
+  r.first = s.first;
+  r.count = s.count;
+  r.total = run.total_points;
+  r.rotation = s.rotation;
+  r.translate = s.translate;
+  r.placement_known = s.placement_known;
+  if (r.count != net.num_points())
     throw InputError(fmt::format("{}: structures[{}] has {} points from {} (of {}), but the network {} has {}",
                                  file.string(), chosen, r.count, r.first, r.total, o.network.string(),
                                  net.num_points()));

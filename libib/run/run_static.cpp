@@ -3,6 +3,7 @@
 #include "output/results_folder.hpp"
 #include "run/run_json.hpp"
 #include "run/scene_setup.hpp"
+#include "run/start_from.hpp"
 #include "statics/static_solver.hpp"
 
 #include <fmt/format.h>
@@ -64,7 +65,18 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
       }
     };
   }
-  const StaticResult r = solve_static(setup.forces, setup.X, so);
+  // Frame 0 is the structures as given; a start carried over from an earlier run
+  // (static.start_from) is only where the solve begins.
+  Eigen::Matrix3Xd start = setup.X;
+  if (!scene.statics.start_from.empty()) {
+    std::vector<const fg::Network*> nets;
+    for (const auto& p : setup.structures) nets.push_back(&p.net);
+    start = start_from_results(scene.file, scene.statics.start_from, nets, setup.X);
+    if (!opt.quiet)
+      spdlog::info("start carried over from {} (largest displacement {:.4g} mm)", scene.statics.start_from.string(),
+                   1e3 * (start - setup.X).colwise().norm().maxCoeff());
+  }
+  const StaticResult r = solve_static(setup.forces, start, so);
   // Step 1 is the equilibrium (or the last converged state): ibpost's "last" frame.
   folder.write_frame(fg::Frame{r.load_factor * t_end, 1, r.X});
 

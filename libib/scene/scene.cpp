@@ -226,7 +226,7 @@ GuardSpec parse_guard(JsonReader r) {
   return g;
 }
 
-StaticSpec parse_static(JsonReader r) {
+StaticSpec parse_static(JsonReader r, const fs::path& base) {
   StaticSpec s;
   s.tolerance = r.number("tolerance", s.tolerance, 1.0e-15, 1.0);
   s.max_iterations = static_cast<int>(r.integer("max_iterations", s.max_iterations, 1, 100000));
@@ -248,6 +248,16 @@ StaticSpec parse_static(JsonReader r) {
   s.loaded_start = enum_choice(r, "start", static_start_names, 0) == 1;
   if (s.loaded_start && s.method != StaticSpec::Method::ptc)
     r.fail("start", "\"loaded\" needs \"method\": \"ptc\" (load-stepped Newton starts from zero load)");
+  if (r.has("start_from")) {
+    const std::string from = r.string("start_from");
+    if (from.empty()) r.fail("start_from", "a results folder expected, got \"\"");
+    if (s.method != StaticSpec::Method::ptc)
+      r.fail("start_from", "needs \"method\": \"ptc\" (the full load at once from the carried-over start)");
+    if (r.has("start") && !s.loaded_start)
+      r.fail("start", "\"unloaded\" contradicts start_from (a start that is already deformed)");
+    s.start_from = fs::path(from).is_absolute() ? fs::path(from) : base / from;
+    s.loaded_start = true;
+  }
   r.finish();
   return s;
 }
@@ -352,7 +362,7 @@ Scene parse_scene(const json& j, const fs::path& file) {
   if (auto s = r.object("snapshots")) scene.snapshots = parse_snapshots(std::move(*s), scene.time);
   for_each_element(r, "loads", [&](JsonReader e) { scene.loads.push_back(parse_load(std::move(e))); });
   if (auto g = r.object("guard")) scene.guard = parse_guard(std::move(*g));
-  if (auto s = r.object("static")) scene.statics = parse_static(std::move(*s));
+  if (auto s = r.object("static")) scene.statics = parse_static(std::move(*s), base);
   if (auto s = r.object("static_ib")) {
     if (scene.mode != RunMode::static_ib)
       s->fail("", fmt::format("options of mode \"static-ib\", but the mode is \"{}\"", to_string(scene.mode)));
@@ -446,6 +456,8 @@ json scene_to_json(const Scene& s) {
                  {"ptc_iterations", s.statics.ptc_iterations},
                  {"tension_only", s.statics.tension_only},
                  {"start", static_start_names[s.statics.loaded_start ? 1 : 0]}};
+  if (!s.statics.start_from.empty())
+    j["static"]["start_from"] = fs::absolute(s.statics.start_from).lexically_normal().string();
   if (s.statics.load_steps > 0) {  // read back as given: the two ways are exclusive
     j["static"].erase("first_step");
     j["static"].erase("max_step");

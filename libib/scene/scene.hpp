@@ -145,6 +145,10 @@ struct StaticSpec {
   // "loaded" (method "ptc" only: the full load at once from the given positions, for a start
   // that is already deformed, e.g. an earlier equilibrium from ibpost --export-network).
   bool loaded_start = false;
+  // A results folder of an earlier run (of these structures, meshed alike or not): its last
+  // frame's displacements carried over to these points are the start (run/start_from.hpp);
+  // implies a loaded start. Empty: none.
+  std::filesystem::path start_from;
 };
 
 // Stopping rule of the quasi-static IB analysis (mode "static-ib", Section 2.5.1 of the

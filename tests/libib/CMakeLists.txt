@@ -42,6 +42,7 @@ target_compile_definitions(ib_test_membrane_case PRIVATE IB_BINARY_DIR="${PROJEC
 # The whole-pipeline cases: each source builds a default test and, with IB_SLOW_CASES, its
 # grid-convergence study (LABELS slow; results in docs/validation.md).
 ib_add_test(NAME test_resume SOURCES run/test_resume.cpp LIBS ib::run ib_test_membrane_case)
+ib_add_test(NAME test_start_from SOURCES run/test_start_from.cpp LIBS ib::run ib_test_quad_net fmt::fmt)
 ib_add_test(NAME test_blowup_guard SOURCES run/test_blowup_guard.cpp LIBS ib::run ib_test_membrane_case)
 foreach(_case laplace_sphere ellipsoid_relaxation static_ib stability)
   ib_add_test(NAME test_${_case} SOURCES run/test_${_case}.cpp LIBS ib::run ib_test_membrane_case)

@@ -375,6 +375,66 @@ TEST_F(IbsolveCli, StaticPtcWritesTheStepTrace) {
   EXPECT_NEAR(residual, run["static"]["residual"].get<double>(), 1e-6 * residual);
 }
 
+// "static": {"start_from": RESULTS}: a clamped membrane solved on a 6 x 6 mesh, its
+// displacements carried over to a 12 x 12 mesh of the same membrane as the start. Its
+// equilibrium is unique, so the two-level solve must land where the direct 12 x 12 solve
+// does, in fewer pseudo-time steps; frame 0 stays the unloaded mesh. Then the refusals: a
+// results folder that is not one, one with another number of structures, a load-stepped
+// method.
+TEST_F(IbsolveCli, StaticStartFromACoarserSolution) {
+  const json ptc = {{"method", "ptc"}};
+  fs::create_directories(dir / "coarse");
+  fs::create_directories(dir / "direct");
+  fs::create_directories(dir / "two_level");
+  solve_clamped_membrane(dir / "coarse", 6, ptc);
+  const ib::test::QuadNet fine = solve_clamped_membrane(dir / "direct", 12, ptc);
+  solve_clamped_membrane(dir / "two_level", 12, {{"method", "ptc"}, {"start_from", "../coarse/scene.results"}});
+  ASSERT_FALSE(HasFailure());
+  const auto direct = json::parse(slurp(dir / "direct/scene.results/run.json"));
+  const auto two = json::parse(slurp(dir / "two_level/scene.results/run.json"));
+  const auto frames = fg::list_frames(dir / "two_level/scene.results");
+  ASSERT_EQ(frames.size(), 2u);
+  const Eigen::Matrix3Xd X_direct = fg::read_frame(fg::list_frames(dir / "direct/scene.results").back().path).points;
+  const Eigen::Matrix3Xd X_two = fg::read_frame(frames.back().path).points;
+  const double deflection = X_direct.row(2).maxCoeff();
+  const double apart = (X_two - X_direct).colwise().norm().maxCoeff();
+  const int steps_direct = direct["static"]["iterations"].get<int>(), steps_two = two["static"]["iterations"].get<int>();
+  std::printf("    12 x 12 membrane: direct %d pseudo-time steps, from the 6 x 6 solution %d; max deflection %.4f mm, "
+              "the two equilibria %.2e mm apart\n", steps_direct, steps_two, 1e3 * deflection, 1e3 * apart);
+  EXPECT_EQ(two["scene"]["static"]["start_from"], fs::absolute(dir / "coarse/scene.results").lexically_normal().string());
+  EXPECT_TRUE(two["static"]["converged"].get<bool>());
+  EXPECT_LT(steps_two, steps_direct);
+  EXPECT_LT(apart, 1e-5 * deflection);
+  EXPECT_EQ((fg::read_frame(frames.front().path).points - fine.net.points).cwiseAbs().maxCoeff(), 0.0);
+
+  json s = json::parse(slurp(dir / "two_level/scene.json"));
+  s["static"]["start_from"] = "../nowhere";
+  ib::test::write_scene(dir / "two_level", s);
+  auto r = ibsolve(quoted(dir / "two_level/scene.json") + " -q -o " + quoted(dir / "bad"), dir);
+  std::printf("    exit %d: %s", r.code, r.errors.c_str());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.errors.find("scene.json: static.start_from"), std::string::npos);
+  EXPECT_NE(r.errors.find("no run.json there"), std::string::npos);
+  auto two_structures = json::parse(slurp(dir / "coarse/scene.json"));
+  two_structures["structures"].push_back(two_structures["structures"][0]);
+  two_structures["structures"][1]["translate"] = {0.0, 0.0, 0.01};
+  ib::test::write_scene(dir / "coarse", two_structures);
+  ASSERT_EQ(ibsolve(quoted(dir / "coarse/scene.json") + " -q -o " + quoted(dir / "coarse2"), dir).code, 0);
+  s["static"]["start_from"] = "../coarse2";
+  ib::test::write_scene(dir / "two_level", s);
+  r = ibsolve(quoted(dir / "two_level/scene.json") + " -q -o " + quoted(dir / "bad"), dir);
+  std::printf("    exit %d: %s", r.code, r.errors.c_str());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.errors.find("lists 2 structures, this scene has 1"), std::string::npos);
+  s["static"] = {{"start_from", "../coarse/scene.results"}};
+  ib::test::write_scene(dir / "two_level", s);
+  r = ibsolve(quoted(dir / "two_level/scene.json") + " -q -o " + quoted(dir / "bad"), dir);
+  std::printf("    exit %d: %s", r.code, r.errors.c_str());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.errors.find("static.start_from: needs \"method\": \"ptc\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "bad/run.json"));
+}
+
 #endif  // !IB_SLOW_CASES
 
 // A closed, stress-free sphere under internal pressure: the tangent at the start is singular

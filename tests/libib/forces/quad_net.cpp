@@ -86,6 +86,21 @@ QuadMesh square_grid(double Lx, double Ly, int nx, int ny, double z0) {
   return m;
 }
 
+QuadMesh two_sheets(double Lx, double Ly, int n, double gap) {
+  QuadMesh m = square_grid(Lx, Ly, n, n);
+  const QuadMesh top = square_grid(Lx, Ly, n, n, gap);
+  const auto n0 = m.nodes.cols();
+  m.nodes.conservativeResize(3, 2 * n0);
+  m.nodes.rightCols(n0) = top.nodes;
+  m.region.assign(m.quads.size(), 0);
+  for (auto q : top.quads) {
+    for (auto& k : q) k += n0;
+    m.quads.push_back(q);
+    m.region.push_back(1);
+  }
+  return m;
+}
+
 QuadMesh cube_surface(double a, int n) {
   QuadMesh m;
   std::map<std::array<long, 3>, fg::Index> node_of;  // integer lattice coordinates -> node

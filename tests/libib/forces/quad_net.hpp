@@ -39,6 +39,8 @@ void clamp_boundary(QuadNet& q, double k);
 
 // [0, Lx] x [0, Ly] at z = z0, nx x ny quads, normal +z.
 QuadMesh square_grid(double Lx, double Ly, int nx, int ny, double z0 = 0.0);
+// Two such grids of n x n quads, at z = 0 (region 0) and z = gap (region 1), sharing no node.
+QuadMesh two_sheets(double Lx, double Ly, int n, double gap);
 // The surface of the cube [-a, a]^3, n x n quads a face, outward normals.
 QuadMesh cube_surface(double a, int n);
 // The cube surface projected onto the sphere of radius R (outward normals).

@@ -102,17 +102,7 @@ TEST(ContactPenalty, SmoothLawIsConsistentAndC1AtTheContactDistance) {
 
 TEST(ContactPenalty, RegionsThatShareNoPointArePartners) {
   // Two 2 x 2 grids 1 mm apart and one glued to the first along an edge.
-  ib::test::QuadMesh m = ib::test::square_grid(1e-2, 1e-2, 2, 2);
-  const ib::test::QuadMesh top = ib::test::square_grid(1e-2, 1e-2, 2, 2, 1e-3);
-  const auto n0 = m.nodes.cols();
-  m.nodes.conservativeResize(3, 2 * n0);
-  m.nodes.rightCols(n0) = top.nodes;
-  m.region.assign(m.quads.size(), 0);
-  for (auto Q : top.quads) {
-    for (auto& k : Q) k += n0;
-    m.quads.push_back(Q);
-    m.region.push_back(1);
-  }
+  ib::test::QuadMesh m = ib::test::two_sheets(1e-2, 1e-2, 2, 1e-3);
   // region 2: a quad sharing the edge x = 1e-2 of region 0
   const auto n = m.nodes.cols();
   m.nodes.conservativeResize(3, n + 2);

@@ -16,17 +16,7 @@ namespace {
 TEST(StaticContact, PressedLeafletsStayApart) {
   const double L = 1e-2, gap = 1e-3;
   const int n = 9;
-  ib::test::QuadMesh m = ib::test::square_grid(L, L, n, n, 0.0);
-  const ib::test::QuadMesh top = ib::test::square_grid(L, L, n, n, gap);
-  const auto n0 = m.nodes.cols();
-  m.nodes.conservativeResize(3, 2 * n0);
-  m.nodes.rightCols(n0) = top.nodes;
-  m.region.assign(m.quads.size(), 0);
-  for (auto Q : top.quads) {
-    for (auto& k : Q) k += n0;
-    m.quads.push_back(Q);
-    m.region.push_back(1);
-  }
+  const ib::test::QuadMesh m = ib::test::two_sheets(L, L, n, gap);
   ib::test::QuadNet q = ib::test::build_quad_net(m, ib::test::membrane_E, ib::test::membrane_h, {"lower", "upper"});
   double s_max = 0.0;
   for (const fg::Segment& s : q.net.segments) s_max = std::max(s_max, s.stiffness);
