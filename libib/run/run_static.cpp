@@ -41,6 +41,18 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
   so.max_ptc_iterations = scene.statics.ptc_iterations;
   so.loaded_start = scene.statics.loaded_start;
 
+  // Frame 0 is the structures as given; a start carried over from an earlier run
+  // (static.start_from) is only where the solve begins. Made before the results folder, so
+  // that a bad start_from leaves no output.
+  Eigen::Matrix3Xd start = setup.X;
+  if (!scene.statics.start_from.empty()) {
+    std::vector<const fg::Network*> nets;
+    for (const auto& p : setup.structures) nets.push_back(&p.net);
+    start = start_from_results(scene.file, scene.statics.start_from, nets, setup.X);
+    if (!opt.quiet)
+      spdlog::info("start carried over from {} (largest displacement {:.4g} mm)", scene.statics.start_from.string(),
+                   1e3 * (start - setup.X).colwise().norm().maxCoeff());
+  }
   ResultsFolder folder(opt.output_dir, {});
   folder.write_frame(fg::Frame{0.0, 0, setup.X});
   // The pseudo-time steps of the ptc method, one row each as tried (docs/results-format.md),
@@ -64,17 +76,6 @@ RunSummary run_static(const Scene& scene, const RunOptions& opt) {
                      s.attempt, s.residual, s.dtau);
       }
     };
-  }
-  // Frame 0 is the structures as given; a start carried over from an earlier run
-  // (static.start_from) is only where the solve begins.
-  Eigen::Matrix3Xd start = setup.X;
-  if (!scene.statics.start_from.empty()) {
-    std::vector<const fg::Network*> nets;
-    for (const auto& p : setup.structures) nets.push_back(&p.net);
-    start = start_from_results(scene.file, scene.statics.start_from, nets, setup.X);
-    if (!opt.quiet)
-      spdlog::info("start carried over from {} (largest displacement {:.4g} mm)", scene.statics.start_from.string(),
-                   1e3 * (start - setup.X).colwise().norm().maxCoeff());
   }
   const StaticResult r = solve_static(setup.forces, start, so);
   // Step 1 is the equilibrium (or the last converged state): ibpost's "last" frame.

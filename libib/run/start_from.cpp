@@ -89,16 +89,24 @@ Eigen::Matrix3Xd start_from_results(const std::filesystem::path& scene_file, con
                                     const std::vector<const fg::Network*>& to, const Eigen::Matrix3Xd& to_X) {
   const std::string where =
       fmt::format("{}: static.start_from {}", scene_file.string(), results.lexically_normal().string());
+  // Errors of the files it names get this run's context in front.
+  auto in_context = [&](auto&& read) {
+    try {
+      return read();
+    } catch (const fg::InputError& e) {
+      throw fg::InputError(fmt::format("{}: {}", where, e.what()));
+    }
+  };
   const std::filesystem::path run_json = results / "run.json";
   if (!std::filesystem::is_regular_file(run_json))
     throw fg::InputError(fmt::format("{}: no run.json there (a results folder of ibsolve expected)", where));
-  const fg::RunStructures run = fg::read_run_structures(run_json);
+  const fg::RunStructures run = in_context([&] { return fg::read_run_structures(run_json); });
   if (run.list.size() != to.size())
     throw fg::InputError(fmt::format("{}: its run.json lists {} structures, this scene has {} (they are matched in "
                                      "order)", where, run.list.size(), to.size()));
-  const std::vector<fg::FrameInfo> frames = fg::list_frames(results);
+  const std::vector<fg::FrameInfo> frames = in_context([&] { return fg::list_frames(results); });
   if (frames.empty()) throw fg::InputError(fmt::format("{}: no frames (frames/frame_<step>.bin)", where));
-  const fg::Frame last = fg::read_frame(frames.back().path);
+  const fg::Frame last = in_context([&] { return fg::read_frame(frames.back().path); });
   if (last.points.cols() != run.total_points)
     throw fg::InputError(fmt::format("{}: {} holds {} points, run.json says {}", where, frames.back().path.string(),
                                      last.points.cols(), run.total_points));
@@ -106,7 +114,7 @@ Eigen::Matrix3Xd start_from_results(const std::filesystem::path& scene_file, con
   fg::Index offset = 0;
   for (std::size_t i = 0; i < to.size(); ++i) {
     const fg::RunStructure& s = run.list[i];
-    const fg::Network earlier = fg::read_network(s.network);
+    const fg::Network earlier = in_context([&] { return fg::read_network(s.network); });
     if (earlier.num_points() != s.count)
       throw fg::InputError(fmt::format("{}: structures[{}]: run.json gives {} points, the network {} has {}", where, i,
                                        s.count, s.network.string(), earlier.num_points()));

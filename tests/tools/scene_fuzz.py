@@ -9,7 +9,8 @@ on stderr, and a failed run must leave either no results folder or a complete ru
 says it failed (no half-written output). Then the same for fibregen's config (--config-runs):
 exit 0 or 1, a message on stderr, and no network file after a failure; and for ibpost
 (--post-runs) on a results folder whose run.json is mutated or one of whose frame files is cut
-short or has a byte changed: exit 0 or 1, a message on stderr, no post folder after a failure.
+short or has a byte changed: exit 0 or 1, a message on stderr, no post folder after a failure;
+and ibsolve on a static scene started from that folder (static.start_from), likewise.
 
     tests/tools/scene_fuzz.py --tools build/tools --work /tmp/fuzz --runs 120 --config-runs 60 --seed 1
 """
@@ -93,7 +94,8 @@ def fuzz_post(tools: Path, work: Path, net: Path, base_scene, runs: int, rng) ->
                    check=True, capture_output=True)
     run_json = json.loads((good / "run.json").read_text())
     frames = sorted((good / "frames").glob("frame_*.bin"))
-    bad, refused = [], 0
+    bad, refused, started_refused = [], 0, 0
+    static_scene = scenes(net)[1]
     for run in range(runs):
         res = work / "post_results"
         shutil.rmtree(res, ignore_errors=True)
@@ -119,7 +121,18 @@ def fuzz_post(tools: Path, work: Path, net: Path, base_scene, runs: int, rng) ->
                                 lambda: "a post folder written by a failed run" if post.exists() else None, [res, net])
         refused += clean
         report(bad, "post", run, change, why, err)
-    print(f"{runs} damaged results folders: {runs - refused} processed, {refused} refused, {len(bad)} bad")
+        # the same damaged folder as a static start (static.start_from): refused cleanly too
+        start_scene = copy.deepcopy(static_scene)
+        start_scene["static"]["start_from"] = str(res)
+        start_file, start_out = work / "start_scene.json", work / "start_out"
+        start_file.write_text(json.dumps(start_scene))
+        shutil.rmtree(start_out, ignore_errors=True)
+        why, clean, err = judge([tools / "ibsolve", start_file, "-o", start_out, "-q"],
+                                lambda: failed_run_leftover(start_out), [start_file])
+        started_refused += clean
+        report(bad, "start_from", run, change, why, err)
+    print(f"{runs} damaged results folders: {runs - refused} processed, {refused} refused, {len(bad)} bad; "
+          f"as static starts: {runs - started_refused} ran, {started_refused} refused")
     return bad
 
 
