@@ -110,6 +110,9 @@ Eigen::Matrix3Xd start_from_results(const std::filesystem::path& scene_file, con
   if (last.points.cols() != run.total_points)
     throw fg::InputError(fmt::format("{}: {} holds {} points, run.json says {}", where, frames.back().path.string(),
                                      last.points.cols(), run.total_points));
+  if (!last.points.allFinite())
+    throw fg::InputError(fmt::format("{}: {} holds positions that are not finite (a run that blew up?)", where,
+                                     frames.back().path.string()));
   Eigen::Matrix3Xd X = to_X;
   fg::Index offset = 0;
   for (std::size_t i = 0; i < to.size(); ++i) {

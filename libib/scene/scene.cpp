@@ -362,7 +362,12 @@ Scene parse_scene(const json& j, const fs::path& file) {
   if (auto s = r.object("snapshots")) scene.snapshots = parse_snapshots(std::move(*s), scene.time);
   for_each_element(r, "loads", [&](JsonReader e) { scene.loads.push_back(parse_load(std::move(e))); });
   if (auto g = r.object("guard")) scene.guard = parse_guard(std::move(*g));
-  if (auto s = r.object("static")) scene.statics = parse_static(std::move(*s), base);
+  if (auto s = r.object("static")) {
+    scene.statics = parse_static(std::move(*s), base);
+    if (!scene.statics.start_from.empty() && scene.mode != RunMode::statics)
+      r.fail("static.start_from", fmt::format("a start for mode \"static\" only, but the mode is \"{}\"",
+                                              to_string(scene.mode)));
+  }
   if (auto s = r.object("static_ib")) {
     if (scene.mode != RunMode::static_ib)
       s->fail("", fmt::format("options of mode \"static-ib\", but the mode is \"{}\"", to_string(scene.mode)));

@@ -380,7 +380,7 @@ TEST_F(IbsolveCli, StaticPtcWritesTheStepTrace) {
 // equilibrium is unique, so the two-level solve must land where the direct 12 x 12 solve
 // does, in fewer pseudo-time steps; frame 0 stays the unloaded mesh. Then the refusals: a
 // results folder that is not one, one with another number of structures, a load-stepped
-// method.
+// method, a dynamic scene.
 TEST_F(IbsolveCli, StaticStartFromACoarserSolution) {
   const json ptc = {{"method", "ptc"}};
   fs::create_directories(dir / "coarse");
@@ -432,6 +432,13 @@ TEST_F(IbsolveCli, StaticStartFromACoarserSolution) {
   std::printf("    exit %d: %s", r.code, r.errors.c_str());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.errors.find("static.start_from: needs \"method\": \"ptc\""), std::string::npos);
+  json dynamic = scene;  // the fixture's membrane in fluid
+  dynamic["static"] = {{"method", "ptc"}, {"start_from", "coarse/scene.results"}};
+  ib::test::write_scene(dir, dynamic);
+  r = ibsolve(scene_arg() + " -q -o " + quoted(dir / "bad"), dir);
+  std::printf("    exit %d: %s", r.code, r.errors.c_str());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.errors.find("static.start_from: a start for mode \"static\" only"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "bad/run.json"));
 }
 
