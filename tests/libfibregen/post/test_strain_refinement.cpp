@@ -58,6 +58,11 @@ Row solve(int n, double jitter) {
   options.tolerance = 1e-10;
   // BiCGSTAB preconditioned by the symmetric part's LDLT: sparse LU fill-in makes 64 x 64 slow.
   if (n > 32) options.linear_solver = ib::LinearSolver::bicgstab_ldlt;
+  // The irregular net by pseudo-transient continuation (the valves' method): the load-stepped
+  // Newton no longer converges on the jittered 32 x 32 net (it stops at 0 % of the load after
+  // ~840 Newton and 20 000 relaxation iterations; seen 2026-12-20, already at 406d0f1), while PTC
+  // converges in 59 steps. The regular nets keep the load-stepped Newton.
+  if (jitter > 0.0) options.method = ib::StaticMethod::ptc;
   const ib::StaticResult r = ib::solve_static(forces, net.points, options);
   std::printf("n = %d: %d Newton, %d relaxation iterations, residual %.3e N, %zu load steps, %s\n", n,
               r.iterations, r.relaxation_iterations, r.residual, r.log.size(),
