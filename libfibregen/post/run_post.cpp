@@ -27,19 +27,16 @@ namespace fs = std::filesystem;
 namespace fg {
 namespace {
 
-// Where the network's points sit in the frames: columns first .. first + count - 1 of
-// frames that hold `total` points (several structures are concatenated, run.json), and how
-// the scene placed them: X_frame = rotation X_network + translate (identity without a
-// run.json or in one written before 2026-12-20, which did not record it).
-struct PointRange {
-  Index first = 0, count = 0, total = 0;
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translate = Eigen::Vector3d::Zero();
-  bool placement_known = false;
+// Where the network's points sit in the frames (run.json's entry for it: columns first ..
+// first + count - 1, and the placement, identity without a run.json or in one written before
+// 2026-12-20), in frames that hold `total` points (several structures are concatenated).
+struct PointRange : RunStructure {
+  Index total = 0;
 };
 
 PointRange point_range(const PostOptions& o, const Network& net) {
-  PointRange r{0, net.num_points(), net.num_points()};
+  PointRange r;
+  r.count = r.total = net.num_points();
   if (!o.results || !fs::is_regular_file(*o.results / "run.json")) {
     if (o.structure && *o.structure != 0)
       throw InputError(fmt::format("--structure {}: {} has no run.json listing structures",
@@ -67,13 +64,8 @@ PointRange point_range(const PostOptions& o, const Network& net) {
       throw InputError(fmt::format("{}: none of its {} structures is {}; choose one with --structure",
                                    file.string(), list.size(), o.network.string()));
   }
-  const RunStructure& s = list[static_cast<std::size_t>(chosen)];
-  r.first = s.first;
-  r.count = s.count;
+  static_cast<RunStructure&>(r) = list[static_cast<std::size_t>(chosen)];
   r.total = run.total_points;
-  r.rotation = s.rotation;
-  r.translate = s.translate;
-  r.placement_known = s.placement_known;
   if (r.count != net.num_points())
     throw InputError(fmt::format("{}: structures[{}] has {} points from {} (of {}), but the network {} has {}",
                                  file.string(), chosen, r.count, r.first, r.total, o.network.string(),
