@@ -13,6 +13,7 @@ add_library(ib_core
   fluid/navier_stokes_fft.cpp
   fluid/taylor_green.cpp
   integrators/ib_integrator.cpp
+  integrators/stiff_springs.cpp
 )
 add_library(ib::core ALIAS ib_core)
 target_include_directories(ib_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -77,4 +77,9 @@ std::vector<fg::Index> apply_hold(fg::Network& net, Hold hold) {
   return held;
 }
 
+void drop_springs_stiffer_than(fg::Network& net, double stiffer_than) {
+  std::erase_if(net.segments, [&](const fg::Segment& g) { return g.stiffness >= stiffer_than; });
+  std::erase_if(net.tethers, [&](const fg::Tether& t) { return t.stiffness >= stiffer_than; });
+}
+
 }  // namespace ib

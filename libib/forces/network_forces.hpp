@@ -49,6 +49,10 @@ enum class Hold { none, tethered, all };
 // points (network indices, increasing). Tethered points are moved onto their anchors.
 std::vector<fg::Index> apply_hold(fg::Network& net, Hold hold);
 
+// Removes the segments and tethers of stiffness >= stiffer_than [N/m] (those a scene's
+// "semi_implicit" block treats semi-implicitly: they set no explicit time-step limit).
+void drop_springs_stiffer_than(fg::Network& net, double stiffer_than);
+
 // The network's points, placed: 3 x #points [m].
 Eigen::Matrix3Xd placed_points(const fg::Network& net, const Placement& at = {});
 

@@ -71,6 +71,10 @@ struct IbIntegrator::Impl {
   Eigen::VectorXd fixed_overlap;
   double overlap_dt = 0.0;  // the dt fixed_overlap was computed for (0: none)
   Eigen::Matrix3Xd F_fixed, U_fixed;
+  // Semi-implicit stiff springs (IbParams::stiff_springs; null: none), and the dt of the
+  // last step, with which pressure() evaluates the forces the fluid was given.
+  std::unique_ptr<StiffSpringStep> stiff;
+  double last_dt = 0.0;
 
   // Work arrays, kept between steps so that a step allocates nothing.
   DeltaWeights w_moving;
@@ -111,6 +115,8 @@ struct IbIntegrator::Impl {
     fixed.clear();
     for (Index p = 0; p < X.cols(); ++p) (is_fixed[std::size_t(p)] ? fixed : moving).push_back(p);
     have_fixed_weights = false;
+    stiff.reset();
+    if (!params.stiff_springs.empty()) stiff = std::make_unique<StiffSpringStep>(params.stiff_springs, is_fixed);
   }
 
   static void gather(const Eigen::Matrix3Xd& A, const std::vector<Index>& ids, Eigen::Matrix3Xd& out) {
@@ -198,11 +204,18 @@ struct IbIntegrator::Impl {
     for (std::size_t q = 0; q < moving.size(); ++q) X_out.col(moving[q]) += c * Um.col(Index(q));
   }
 
-  // F = the sum of the force models at (X, t).
-  void total_force(const Eigen::Matrix3Xd& X, double t) {
-    PhaseTimer timer(times.forces);
-    F.setZero(3, X.cols());
-    for (const ForceModel* model : forces) model->add_forces(X, t, F);
+  // F = the sum of the force models at (X, t), the stiff springs' points' share made
+  // semi-implicit for the step dt (dt = 0: explicit).
+  void total_force(const Eigen::Matrix3Xd& X, double t, double dt) {
+    {
+      PhaseTimer timer(times.forces);
+      F.setZero(3, X.cols());
+      for (const ForceModel* model : forces) model->add_forces(X, t, F);
+    }
+    if (stiff && dt > 0.0) {
+      PhaseTimer timer(times.stiff_springs);
+      stiff->apply(grid, params.kernel, pool, X, dt, params.density, F);
+    }
   }
 
   // target += scale S F over moving and fixed points, + scale body force: scale = 1/rho gives
@@ -251,7 +264,8 @@ void IbIntegrator::step(IbState& s, double dt) {
   // F^{n+1/2} = F(X^{n+1/2}, t^{n+1/2});  g = S(X^{n+1/2}) F / rho (+ body force / rho)
   //   - (3/2 N(u^n) - 1/2 N(u^{n-1}));  u^{n+1} = P (I - aL)^{-1} [(I + aL) u^n + dt g],
   // with dt S F / rho spread straight into the fluid's right-hand side (no force field)
-  m.total_force(m.X_half, t_half);
+  m.total_force(m.X_half, t_half, dt);
+  m.last_dt = dt;
   m.moving_weights(m.X_half, m.w_moving);
   VectorField& rhs = m.params.convection ? m.fluid.begin_step(s.u, &s.convection_prev, &m.N, dt)
                                          : m.fluid.begin_step(s.u, nullptr, nullptr, dt);
@@ -284,14 +298,14 @@ void IbIntegrator::step(IbState& s, double dt) {
   m.times.total += seconds_since(start);
   ++m.times.steps;
   const PhaseTimes& T = m.times;
-  m.times.rest = T.total - T.fft - T.spread - T.interpolate - T.weights - T.forces - T.direct_forcing;
+  m.times.rest = T.total - T.fft - T.spread - T.interpolate - T.weights - T.forces - T.direct_forcing - T.stiff_springs;
 }
 
 ScalarField IbIntegrator::pressure(const IbState& s) {
   Impl& m = *impl_;
   m.prepare_split(s.X);
   m.ensure_fixed_weights(s.X);
-  m.total_force(s.X, s.t);
+  m.total_force(s.X, s.t, m.last_dt);
   m.moving_weights(s.X, m.w_moving);
   m.f.fill(0.0);
   m.spread_force(m.f, 1.0 / m.params.density, m.w_moving, s.t, s.u);

@@ -20,6 +20,7 @@
 #include "forces/force_model.hpp"
 #include "grid/field.hpp"
 #include "grid/grid.hpp"
+#include "integrators/stiff_springs.hpp"
 #include "kernels/kernel_type.hpp"
 
 #include <Eigen/Core>
@@ -74,6 +75,9 @@ struct IbParams {
   // Corrections per step (multi-direct forcing, Luo et al. 2007): each one more
   // interpolation, spread and 6 FFTs; the slip left falls with each (never grows).
   int direct_forcing_iterations = 1;
+  // Springs whose force each step evaluates semi-implicitly (integrators/stiff_springs.hpp):
+  // they set no time-step limit. Empty: every spring is explicit.
+  StiffSprings stiff_springs;
 };
 
 // Everything that evolves. A checkpoint must store all of it (bit-identical resume).
@@ -109,6 +113,7 @@ struct PhaseTimes {
   double weights = 0.0;      // delta-kernel weights and their spreading schedule
   double forces = 0.0;       // the force models
   double direct_forcing = 0.0;  // the fixed points' no-slip correction, its FFTs excepted
+  double stiff_springs = 0.0;   // the semi-implicit stiff springs' solve (IbParams::stiff_springs)
   double rest = 0.0;         // convection, right-hand side, Fourier-space solve, point moves
   double total = 0.0;        // whole steps
   std::int64_t steps = 0;

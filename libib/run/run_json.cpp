@@ -79,7 +79,8 @@ json run_json(const RunInfo& info, const char* status, const RunSummary& summary
                   {"output", times.output}, {"checkpoint", times.checkpoint}}},
       {"integrator", {{"fft", phases.fft}, {"spread", phases.spread}, {"interpolate", phases.interpolate},
                       {"weights", phases.weights}, {"forces", phases.forces},
-                      {"direct_forcing", phases.direct_forcing}, {"rest", phases.rest},
+                      {"direct_forcing", phases.direct_forcing}, {"stiff_springs", phases.stiff_springs},
+                      {"rest", phases.rest},
                       {"total", phases.total}, {"steps", phases.steps}}}};
   return j;
 }

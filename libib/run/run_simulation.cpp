@@ -227,6 +227,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
   params.direct_forcing = !setup.held_points.empty();
   params.direct_forcing_iterations = scene.hold_iterations;
   params.predictor = scene.predictor;
+  params.stiff_springs = setup.stiff;
   // What sets the step (docs/stability.md): said for "auto", warned about above the estimate.
   const StableDt stable = stable_dt_of(scene, setup);
   if (scene.time.dt_auto) {
@@ -427,6 +428,10 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
     j["hold"] = {{"points", setup.held_points.size()},
                  {"iterations", params.direct_forcing_iterations},
                  {"max_slip", integ.max_fixed_point_speed(state)}};
+  if (!params.stiff_springs.empty())
+    j["semi_implicit"] = {{"segments", params.stiff_springs.segment_i.size()},
+                          {"tethers", params.stiff_springs.tether_point.size()},
+                          {"theta", params.stiff_springs.theta}};
   if (settle.active)
     j["static_ib"] = {{"converged", settle.settled},
                       {"time", state.t},

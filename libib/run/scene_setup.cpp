@@ -61,8 +61,32 @@ SceneSetup setup_scene(const Scene& scene) {
     s.forces.add(make_tethers(p.net, at));
     s.forces.add(make_beams(p.net, at));
   }
+  // The semi-implicit springs, and the explicit ones alone for the time-step limit.
+  const double stiff = scene.semi_implicit_stiffer_than;
+  std::vector<fg::Network> explicit_nets;
+  if (stiff > 0.0) {
+    s.stiff.theta = scene.semi_implicit_theta;
+    s.stiff.model = scene.semi_implicit_model;
+    for (const auto& p : s.structures) {
+      for (const auto& g : p.net.segments)
+        if (g.stiffness >= stiff) {
+          s.stiff.segment_i.push_back(p.offset + g.i);
+          s.stiff.segment_j.push_back(p.offset + g.j);
+          s.stiff.segment_stiffness.push_back(g.stiffness);
+          s.stiff.segment_rest.push_back(g.rest_length);
+        }
+      for (const auto& t : p.net.tethers)
+        if (t.stiffness >= stiff) {
+          s.stiff.tether_point.push_back(p.offset + t.point);
+          s.stiff.tether_stiffness.push_back(t.stiffness);
+        }
+      explicit_nets.push_back(p.net);
+      drop_springs_stiffer_than(explicit_nets.back(), stiff);
+    }
+  }
   std::vector<PlacedNetworkRef> placed;  // placed already: identity placement
-  for (const auto& p : s.structures) placed.push_back({&p.net, p.file.filename().string()});
+  for (std::size_t k = 0; k < s.structures.size(); ++k)
+    placed.push_back({stiff > 0.0 ? &explicit_nets[k] : &s.structures[k].net, s.structures[k].file.filename().string()});
   s.springs = scene_springs(placed, scene.fluid.box, scene.fluid.grid);
 
   // Penalty contact between the regions of a network that share no point (leaflets that

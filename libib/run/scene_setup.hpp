@@ -5,6 +5,7 @@
 // never built.
 
 #include "forces/force_sum.hpp"
+#include "integrators/stiff_springs.hpp"
 #include "network/network.hpp"
 #include "run/stable_dt.hpp"
 #include "scene/scene.hpp"
@@ -30,6 +31,9 @@ struct SceneSetup {
   // Points held by direct forcing (structures[i].hold), scene indices, increasing; their
   // redundant springs are not in `forces` (forces/network_forces.hpp apply_hold).
   std::vector<fg::Index> held_points;
+  // The springs the scene's "semi_implicit" block makes semi-implicit (scene indices; empty
+  // when off). They are in `forces` like every spring, but not in `springs`.
+  StiffSprings stiff;
 };
 
 // Reads the networks (fg::read_network) and builds the force models. Throws

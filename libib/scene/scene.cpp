@@ -31,6 +31,7 @@ const std::vector<std::string> contact_law_names = {"linear", "smooth"};    // C
 const std::vector<std::string> static_method_names = {"newton", "ptc"};    // StaticSpec::Method's order
 const std::vector<std::string> static_start_names = {"unloaded", "loaded"};  // StaticSpec::loaded_start
 const std::vector<std::string> hold_names = {"none", "tethered", "all"};  // Hold's order
+const std::vector<std::string> stiff_model_names = {"row_sum", "overlap"};  // StiffModel's order
 const std::vector<std::string> predictor_names = {"interpolate", "extrapolate", "previous_weights"};  // Predictor's order
 const std::vector<std::string> kernel_names = {"ib4", "ib3", "ib6", "bspline4"};  // KernelType's order
 const std::vector<std::string> probe_names = {"pressure", "velocity"};
@@ -137,7 +138,8 @@ TimeSpec parse_time(JsonReader r, bool dt_is_string, const std::function<StableD
     t.dt_safety = r.number("dt_safety", t.dt_safety, 1.0e-3, 1.0);
     const StableDt e = estimate();
     if (!std::isfinite(e.dt))
-      r.fail("dt", "\"auto\" estimates dt from the springs, but the scene's networks have none: give a number");
+      r.fail("dt", "\"auto\" estimates dt from the explicit springs, but the scene's networks have none (springs "
+                   "made semi-implicit by \"semi_implicit\" set no limit): give a number");
     t.dt_estimate = e.dt;
     t.dt_set_by = fmt::format("{}: {}, s = {:.6g} N/m; {}", e.label, e.limiting.what, e.limiting.stiffness, e.formula);
     const double target = t.dt_safety * e.dt;
@@ -312,6 +314,14 @@ Scene parse_scene(const json& j, const fs::path& file) {
                "\"static-ib\" (mode \"static\" keeps the tethers)");
   scene.hold_iterations = int(r.integer("hold_iterations", scene.hold_iterations, 1, 100));
   scene.predictor = enum_choice(r, "predictor", predictor_names, Predictor::previous_weights);
+  if (auto si = r.object("semi_implicit")) {
+    if (scene.mode == RunMode::statics)
+      r.fail("semi_implicit", "semi-implicit springs are a time-stepping option: mode \"static\" has no time steps");
+    scene.semi_implicit_stiffer_than = si->number("stiffer_than", 1.0e-12, huge);
+    scene.semi_implicit_theta = si->number("theta", scene.semi_implicit_theta, 0.5, 1.0);
+    scene.semi_implicit_model = enum_choice(*si, "model", stiff_model_names, StiffModel::row_sum);
+    si->finish();
+  }
   if (scene.mode != RunMode::dynamic && scene.structures.empty())
     r.fail("structures", fmt::format("mode \"{}\" needs at least one structure", to_string(scene.mode)));
 
@@ -327,6 +337,8 @@ Scene parse_scene(const json& j, const fs::path& file) {
     for (const auto& st : scene.structures) {
       nets.push_back(fg::read_network(st.network));
       apply_hold(nets.back(), st.hold);  // held points' springs set no limit
+      if (scene.semi_implicit_stiffer_than > 0.0)  // nor do the semi-implicit ones
+        drop_springs_stiffer_than(nets.back(), scene.semi_implicit_stiffer_than);
       placed.push_back({&nets.back(), st.network.filename().string(), st.rotation, st.translate});
     }
     const auto& f = scene.fluid;
@@ -425,6 +437,9 @@ json scene_to_json(const Scene& s) {
   }
   j["kernel"] = kernel_name(s.kernel);
   j["hold_iterations"] = s.hold_iterations;
+  if (s.semi_implicit_stiffer_than > 0.0)
+    j["semi_implicit"] = {{"stiffer_than", s.semi_implicit_stiffer_than}, {"theta", s.semi_implicit_theta},
+                           {"model", stiff_model_names[static_cast<std::size_t>(s.semi_implicit_model)]}};
   j["predictor"] = predictor_names[static_cast<std::size_t>(s.predictor)];
   j["probes"] = json::array();
   for (const auto& p : s.probes)

@@ -183,6 +183,12 @@ struct Scene {
   // velocity: one weight set and one interpolation fewer, but a 0.29x stable dt).
   Predictor predictor = Predictor::previous_weights;
   int hold_iterations = 2;  // direct-forcing corrections per step (IbParams::direct_forcing_iterations)
+  // "semi_implicit": {"stiffer_than": s, "theta": 1}: the segments and tethers of stiffness
+  // >= s [N/m] are evaluated semi-implicitly (integrators/stiff_springs.hpp) and set no
+  // time-step limit; 0: off (every spring explicit). Modes "dynamic" and "static-ib".
+  double semi_implicit_stiffer_than = 0.0;
+  double semi_implicit_theta = 1.0;
+  StiffModel semi_implicit_model = StiffModel::row_sum;  // "model": "row_sum" or "overlap"
 
   bool needs_fluid() const { return mode != RunMode::statics; }
 };

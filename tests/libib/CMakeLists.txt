@@ -62,6 +62,7 @@ ib_add_test(NAME test_navier_stokes_fft SOURCES fluid/test_navier_stokes_fft.cpp
 ib_add_test(NAME test_taylor_green SOURCES fluid/test_taylor_green.cpp LIBS ib::core fmt::fmt)
 ib_add_test(NAME test_ib_integrator SOURCES integrators/test_ib_integrator.cpp LIBS ib::core fmt::fmt)
 ib_add_test(NAME test_direct_forcing SOURCES integrators/test_direct_forcing.cpp LIBS ib::core ib::forces fmt::fmt)
+ib_add_test(NAME test_stiff_springs SOURCES integrators/test_stiff_springs.cpp LIBS ib::core ib::forces fmt::fmt)
 
 # ---- flow driving and probes (ib::flow; issue 7) ----
 ib_add_test(NAME test_flow_forcing SOURCES flow/test_flow_forcing.cpp LIBS ib::flow)

@@ -56,6 +56,25 @@ class SceneTest : public ::testing::Test {
     }
   }
 
+  // Three points in a row: segments of 100 and 400 N/m, point 0 tethered (tether [N/m]).
+  static fg::Network springs_network(double tether) {
+    fg::Network net;
+    net.points = Eigen::Matrix3Xd::Zero(3, 3);
+    net.points.row(0) << 0.0, 1e-3, 2e-3;
+    net.segments = {{0, 1, 100.0, 1e-3}, {1, 2, 400.0, 1e-3}};
+    net.tethers = {{0, Eigen::Vector3d::Zero(), tether}};
+    return net;
+  }
+
+  // The example scene on `net` (written to nets/springs.json) with "dt": "auto".
+  json springs_scene(const fg::Network& net) const {
+    fg::write_network(dir / "nets" / "springs.json", net);
+    json j = example();
+    j["structures"][0]["network"] = "nets/springs.json";
+    j["time"] = {{"dt", "auto"}, {"end", 0.01}, {"output_every", 0.001}};
+    return j;
+  }
+
   fs::path dir;
 };
 
@@ -238,15 +257,8 @@ TEST_F(SceneTest, WrongTypesAndRanges) {
 // "dt": "auto" (docs/stability.md): dt = dt_safety x the stable estimate of the stiffest
 // spring, rounded down so that output_every is a whole multiple of it.
 TEST_F(SceneTest, AutoTimeStep) {
-  fg::Network net;
-  net.points = Eigen::Matrix3Xd::Zero(3, 3);
-  net.points.row(0) << 0.0, 1e-3, 2e-3;
-  net.segments = {{0, 1, 100.0, 1e-3}, {1, 2, 400.0, 1e-3}};
-  net.tethers = {{0, Eigen::Vector3d::Zero(), 50.0}};
-  fg::write_network(dir / "nets" / "springs.json", net);
-  json j = example();
-  j["structures"][0]["network"] = "nets/springs.json";
-  j["time"] = {{"dt", "auto"}, {"end", 0.01}, {"output_every", 0.001}};
+  fg::Network net = springs_network(50.0);
+  json j = springs_scene(net);
   const auto s = parse(j);
   const double h = 0.04 / 32;
   const auto e = ib::stable_dt(1000.0, 1e-3, h, ib::KernelType::ib4,
@@ -301,6 +313,51 @@ TEST_F(SceneTest, AutoTimeStep) {
   j["time"].erase("dt_safety");
   j["time"]["dt"] = "auto";
   expect_error(j, "time.dt", "none");
+}
+
+TEST_F(SceneTest, SemiImplicitSpringsSetNoTimeStepLimit) {
+  json j = springs_scene(springs_network(5e3));
+  const auto all_explicit = parse(j);
+  EXPECT_EQ(all_explicit.semi_implicit_stiffer_than, 0.0);
+  EXPECT_NE(all_explicit.time.dt_set_by.find("tether 0"), std::string::npos) << all_explicit.time.dt_set_by;
+  // Springs of 300 N/m and more are semi-implicit: the 100 N/m segment sets the step.
+  j["semi_implicit"] = {{"stiffer_than", 300.0}};
+  const auto s = parse(j);
+  EXPECT_EQ(s.semi_implicit_stiffer_than, 300.0);
+  EXPECT_EQ(s.semi_implicit_theta, 1.0);
+  EXPECT_EQ(s.semi_implicit_model, ib::StiffModel::row_sum);
+  EXPECT_NE(s.time.dt_set_by.find("segment 0 (points 0-1)"), std::string::npos) << s.time.dt_set_by;
+  EXPECT_GT(s.time.dt, 4.0 * all_explicit.time.dt);
+  std::printf("    all explicit: dt %.4g s (%s)\n    stiffer_than 300 N/m: dt %.4g s\n", all_explicit.time.dt,
+              all_explicit.time.dt_set_by.c_str(), s.time.dt);
+  j["semi_implicit"] = {{"stiffer_than", 300.0}, {"theta", 0.5}, {"model", "overlap"}};
+  const auto t = parse(j);
+  EXPECT_EQ(t.semi_implicit_theta, 0.5);
+  EXPECT_EQ(t.semi_implicit_model, ib::StiffModel::overlap);
+  const auto back = ib::parse_scene(ib::scene_to_json(t), dir / "scene.json");
+  EXPECT_EQ(back.semi_implicit_stiffer_than, 300.0);
+  EXPECT_EQ(back.semi_implicit_theta, 0.5);
+  EXPECT_EQ(back.semi_implicit_model, ib::StiffModel::overlap);
+  EXPECT_DOUBLE_EQ(back.time.dt, t.time.dt);
+  // Errors: no threshold, a bad one, theta outside [1/2, 1], an unknown model or key,
+  // every spring semi-implicit under "auto", and mode "static" (no time steps).
+  j["semi_implicit"] = json::object();
+  expect_error(j, "semi_implicit.stiffer_than");
+  j["semi_implicit"] = {{"stiffer_than", -1.0}};
+  expect_error(j, "semi_implicit.stiffer_than");
+  j["semi_implicit"] = {{"stiffer_than", 300.0}, {"theta", 0.3}};
+  expect_error(j, "semi_implicit.theta");
+  j["semi_implicit"] = {{"stiffer_than", 300.0}, {"model", "lumped"}};
+  expect_error(j, "semi_implicit.model", "row_sum");
+  j["semi_implicit"] = {{"stiffer_than", 300.0}, {"iterations", 2}};
+  expect_error(j, "semi_implicit.iterations");
+  j["semi_implicit"] = {{"stiffer_than", 10.0}};
+  expect_error(j, "time.dt", "none");
+  j["semi_implicit"] = {{"stiffer_than", 300.0}};
+  j["mode"] = "static";
+  j["loads"] = json::array();
+  j.erase("time");
+  expect_error(j, "semi_implicit", "mode \"static\"");
 }
 
 TEST_F(SceneTest, BadGrids) {
