@@ -172,6 +172,41 @@ TEST_F(IbsolveCli, HeldTetheredPointsLiftTheTimeStepLimit) {
   EXPECT_GT(moved, 0.0);
 }
 
+// "semi_implicit" (issue 8): the same membrane whose stiff tethers blow up at 5x their
+// stable estimate runs when springs of 1e5 N/m and more are semi-implicit; run.json counts
+// them and times their solve, and the tethered points stay closer to their anchors than the
+// free points move.
+TEST_F(IbsolveCli, SemiImplicitTethersLiftTheTimeStepLimit) {
+  ib::test::MembraneSpec spec;
+  spec.n = 6;
+  fg::Network net = ib::test::membrane_network(spec);
+  for (fg::Index p = 0; p < net.num_points(); p += 4) net.tethers.push_back({p, net.points.col(p), 1e6});
+  auto s = ib::test::membrane_scene(dir, net, 0.04, 16, 1e-4, 5e-3, 1e-3);
+  s["semi_implicit"] = {{"stiffer_than", 1e5}};
+  ib::test::write_scene(dir, s);
+  const auto r = ibsolve(scene_arg() + " --fft-planning estimate -o " + quoted(dir / "semi"), dir);
+  std::printf("    semi-implicit tethers, exit %d: %s", r.code, r.output.c_str());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("above the stable estimate"), std::string::npos) << r.output;
+  const auto run = json::parse(slurp(dir / "semi" / "run.json"));
+  EXPECT_EQ(run["status"], "completed");
+  const std::size_t tethered = std::size_t((net.num_points() + 3) / 4);
+  EXPECT_EQ(run["semi_implicit"]["tethers"], tethered);
+  EXPECT_EQ(run["semi_implicit"]["segments"], 0u);
+  EXPECT_GT(run["timings"]["integrator"]["stiff_springs"].get<double>(), 0.0);
+  const auto frames = fg::list_frames(dir / "semi");
+  ASSERT_GE(frames.size(), 2u);
+  const auto first = fg::read_frame(frames.front().path), last = fg::read_frame(frames.back().path);
+  double moved = 0.0, tether_moved = 0.0;
+  for (fg::Index p = 0; p < net.num_points(); ++p) {
+    const double d = (last.points.col(p) - first.points.col(p)).norm();
+    (p % 4 == 0 ? tether_moved : moved) = std::max(p % 4 == 0 ? tether_moved : moved, d);
+  }
+  std::printf("    largest displacement: free points %.3e m, tethered points %.3e m\n", moved, tether_moved);
+  EXPECT_TRUE(std::isfinite(moved));
+  EXPECT_LT(tether_moved, moved);
+}
+
 TEST_F(IbsolveCli, BendingBeamsOfTheNetworkActInTheRun) {
   // The prestressed sphere with beams across its elements (a1-c-a3 and b1-c-b3) that are
   // curved at rest by 0.2 mm along their n (the fibres through the element centres are
