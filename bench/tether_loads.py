@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""The load each structure's tethers carry, cycle by cycle, from a dynamic run's frames.
+"""The load each structure's tethers carry, cycle by cycle, from a dynamic run's frames;
+with --drift, where each region of the structures moves from cycle to cycle.
 
 For every structure of the run (run.json's list) with tethers, the cycle-mean over the
 cycle's frames of the tethers' total force on it, -sum k (X - anchor) [N] (x, y, z in box
@@ -8,7 +9,10 @@ reads these: the sum is the hydrodynamic load the tethers hold, each structure's
 is split. Held points (structures[i].hold) sit on their anchors, so their tethers show 0 (their
 load goes to the ground through direct forcing, not through a spring).
 
-    bench/tether_loads.py RESULTS [--period 0.75] [--cycles 1,2,5]
+    bench/tether_loads.py RESULTS [--period 0.75] [--cycles 1,2,5] [--drift]
+
+--drift: per region (the elements' regions and the chords of each network) the mean
+displacement of its points' cycle-mean positions against those of the first cycle listed [um].
 
 Networks must be .json (the file each structure of run.json names).
 """
@@ -41,11 +45,28 @@ def tether_groups(run: dict) -> dict:
     return groups
 
 
+def region_points(run: dict) -> dict:
+    """'network/region' -> frame indices of its points (elements' regions, and the chords)."""
+    out = {}
+    for s in run["structures"]:
+        net = json.loads(Path(s["network"]).read_text())
+        stem, f0 = Path(s["network"]).stem, s["first_point"]
+        for ri, r in enumerate(net["regions"]):
+            pts = sorted({p for e in net["elements"] if e["region"] == ri for p in e["points"]})
+            if pts:
+                out[f"{stem}/{r['name']}"] = f0 + np.array(pts)
+        chord_points = sorted({p for c in net["chords"] for p in c["points"]})
+        if chord_points:
+            out[f"{stem}/chords"] = f0 + np.array(chord_points)
+    return out
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("results", help="a dynamic run's results folder (run.json, frames/)")
     ap.add_argument("--period", type=float, default=0.75, help="cycle length [s] (default 0.75)")
     ap.add_argument("--cycles", help="comma-separated cycle numbers (default: every complete cycle)")
+    ap.add_argument("--drift", action="store_true", help="also the regions' drift against the first cycle listed")
     a = ap.parse_args()
     res = Path(a.results)
     try:
@@ -58,10 +79,20 @@ def main() -> int:
     groups = tether_groups(run)
     last = int(np.floor(frames[-1][0] / a.period + 1e-9))
     cycles = [int(c) for c in a.cycles.split(",")] if a.cycles else list(range(1, last + 1))
+    regions = region_points(run) if a.drift else {}
+    first_mean = None
     for c in cycles:
         Xs = [X for t, X in frames if (c - 1) * a.period < t <= c * a.period + 1e-9]
         if not Xs:
             sys.exit(f"tether_loads.py: no frames in cycle {c} (the run ends at t = {frames[-1][0]:.4g} s)")
+        if regions:
+            mean = np.mean(Xs, axis=0)
+            if first_mean is None:
+                first_mean = mean
+            else:
+                d = (mean - first_mean) * 1e6
+                print(f"cycle {c:2d} against cycle {cycles[0]}: mean drift [um] " + ", ".join(
+                    f"{n} ({d[i, 0].mean():.0f}, {d[i, 1].mean():.0f}, {d[i, 2].mean():.0f})" for n, i in regions.items()))
         total = np.zeros(3)
         parts = []
         for name, (idx, anchors, k) in groups.items():
