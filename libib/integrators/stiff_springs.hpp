@@ -1,5 +1,5 @@
 #pragma once
-// Semi-implicit stiff springs (issue 8; docs/stability.md, "Stiff springs: semi-implicit").
+// Semi-implicit stiff springs (issue 8; docs/stability.md, "Stiff springs: the semi-implicit option").
 //
 // The explicit IB step evaluates every spring at the predicted X^{n+1/2}, so the stiffest
 // spring s limits dt to ~ sqrt(rho h^3 / s): the chords (3e5 N/m) and tethers of a valve set
