@@ -164,8 +164,11 @@ TEST(StiffSprings, ChordStableAtManyTimesTheExplicitStepSameEquilibrium) {
               scale, d, h);
   for (Case& k : cases) {
     k.run = run_chord(c, k.factor * scale, T, k.semi_implicit, k.theta, k.model);
-    std::printf("  %-14s dt = %5.0f sqrt(rho h^3/s): %-8s after %4d steps; at t = %g s max |X - X_exact| = %.2e of the move\n",
-                k.name, k.factor, k.run.blew_up ? "blew up" : "stable", k.run.steps, T, k.run.error / d);
+    if (k.run.blew_up)
+      std::printf("  %-14s dt = %5.0f sqrt(rho h^3/s): blew up at step %d\n", k.name, k.factor, k.run.steps + 1);
+    else
+      std::printf("  %-14s dt = %5.0f sqrt(rho h^3/s): stable for %4d steps; at t = %g s max |X - X_exact| = %.2e of the move\n",
+                  k.name, k.factor, k.run.steps, T, k.run.error / d);
   }
   ASSERT_FALSE(cases[0].run.blew_up);
   EXPECT_TRUE(cases[1].run.blew_up);  // the explicit chord at 12
