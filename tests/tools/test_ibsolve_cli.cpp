@@ -131,15 +131,34 @@ TEST_F(IbsolveCli, SceneErrorsExitOneNamingFileAndKey) {
   EXPECT_NE(r.output.find("missing.json: cannot open scene file"), std::string::npos) << r.output;
 }
 
+// A small clamped membrane with every 4th point tethered by a stiff (1e6 N/m) spring.
+fg::Network stiff_tether_membrane() {
+  ib::test::MembraneSpec spec;
+  spec.n = 6;
+  fg::Network net = ib::test::membrane_network(spec);
+  for (fg::Index p = 0; p < net.num_points(); p += 4) net.tethers.push_back({p, net.points.col(p), 1e6});
+  return net;
+}
+
+// The largest displacement between the first and the last frame of the points that are not
+// tethered by stiff_tether_membrane, and of those that are (every 4th) [m].
+std::pair<double, double> largest_moves(const std::vector<fg::FrameInfo>& frames, fg::Index points) {
+  const auto first = fg::read_frame(frames.front().path), last = fg::read_frame(frames.back().path);
+  double free = 0.0, tethered = 0.0;
+  for (fg::Index p = 0; p < points; ++p) {
+    const double d = (last.points.col(p) - first.points.col(p)).norm();
+    double& m = p % 4 == 0 ? tethered : free;
+    m = std::max(m, d);
+  }
+  return {free, tethered};
+}
+
 // structures[i].hold (issue 8): a membrane with every 4th point tethered by a stiff spring
 // blows up at a dt 5x its stable estimate; holding the tethered points by direct forcing
 // instead runs the same scene, the held points stay exactly where they are, the stable
 // estimate no longer names a tether, and run.json reports the held points and their slip.
 TEST_F(IbsolveCli, HeldTetheredPointsLiftTheTimeStepLimit) {
-  ib::test::MembraneSpec spec;
-  spec.n = 6;
-  fg::Network net = ib::test::membrane_network(spec);
-  for (fg::Index p = 0; p < net.num_points(); p += 4) net.tethers.push_back({p, net.points.col(p), 1e6});
+  const fg::Network net = stiff_tether_membrane();
   auto s = ib::test::membrane_scene(dir, net, 0.04, 16, 1e-4, 5e-3, 1e-3);
   auto r = ibsolve(scene_arg() + " --fft-planning estimate -q", dir);
   std::printf("    tethers, exit %d: %s", r.code, r.output.c_str());
@@ -161,12 +180,7 @@ TEST_F(IbsolveCli, HeldTetheredPointsLiftTheTimeStepLimit) {
   EXPECT_TRUE(std::isfinite(slip));
   const auto frames = fg::list_frames(dir / "held");
   ASSERT_GE(frames.size(), 2u);
-  const auto first = fg::read_frame(frames.front().path), last = fg::read_frame(frames.back().path);
-  double moved = 0.0, held_moved = 0.0;
-  for (fg::Index p = 0; p < net.num_points(); ++p) {
-    const double d = (last.points.col(p) - first.points.col(p)).norm();
-    (p % 4 == 0 ? held_moved : moved) = std::max(p % 4 == 0 ? held_moved : moved, d);
-  }
+  const auto [moved, held_moved] = largest_moves(frames, net.num_points());
   std::printf("    largest displacement: free points %.3e m, held points %.3e m\n", moved, held_moved);
   EXPECT_EQ(held_moved, 0.0);
   EXPECT_GT(moved, 0.0);
@@ -177,10 +191,7 @@ TEST_F(IbsolveCli, HeldTetheredPointsLiftTheTimeStepLimit) {
 // them and times their solve, and the tethered points stay closer to their anchors than the
 // free points move.
 TEST_F(IbsolveCli, SemiImplicitTethersLiftTheTimeStepLimit) {
-  ib::test::MembraneSpec spec;
-  spec.n = 6;
-  fg::Network net = ib::test::membrane_network(spec);
-  for (fg::Index p = 0; p < net.num_points(); p += 4) net.tethers.push_back({p, net.points.col(p), 1e6});
+  const fg::Network net = stiff_tether_membrane();
   auto s = ib::test::membrane_scene(dir, net, 0.04, 16, 1e-4, 5e-3, 1e-3);
   s["semi_implicit"] = {{"stiffer_than", 1e5}};
   ib::test::write_scene(dir, s);
@@ -196,12 +207,7 @@ TEST_F(IbsolveCli, SemiImplicitTethersLiftTheTimeStepLimit) {
   EXPECT_GT(run["timings"]["integrator"]["stiff_springs"].get<double>(), 0.0);
   const auto frames = fg::list_frames(dir / "semi");
   ASSERT_GE(frames.size(), 2u);
-  const auto first = fg::read_frame(frames.front().path), last = fg::read_frame(frames.back().path);
-  double moved = 0.0, tether_moved = 0.0;
-  for (fg::Index p = 0; p < net.num_points(); ++p) {
-    const double d = (last.points.col(p) - first.points.col(p)).norm();
-    (p % 4 == 0 ? tether_moved : moved) = std::max(p % 4 == 0 ? tether_moved : moved, d);
-  }
+  const auto [moved, tether_moved] = largest_moves(frames, net.num_points());
   std::printf("    largest displacement: free points %.3e m, tethered points %.3e m\n", moved, tether_moved);
   EXPECT_TRUE(std::isfinite(moved));
   EXPECT_LT(tether_moved, moved);
