@@ -53,4 +53,9 @@ if(IB_BUILD_TESTS AND IB_BENCH_PYTHON AND IB_BENCH_GMSH AND TARGET ibsolve AND T
            COMMAND "${IB_BENCH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/cycles_study.py" --smoke
                    --tools "$<TARGET_FILE_DIR:ibsolve>" --work "${_cycles_dir}")
   set_tests_properties(bench.cycles_study_smoke PROPERTIES LABELS "unit;bench" TIMEOUT 180)
+  # bench/aortic_pressure_sweep.py end to end (~5 s): one short static-ib run on 16^3.
+  add_test(NAME bench.aortic_pressure_sweep_smoke
+           COMMAND "${IB_BENCH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/aortic_pressure_sweep.py" --smoke
+                   --tools "$<TARGET_FILE_DIR:ibsolve>" --work "${CMAKE_CURRENT_BINARY_DIR}/aortic_sweep_smoke")
+  set_tests_properties(bench.aortic_pressure_sweep_smoke PROPERTIES LABELS "unit;bench" TIMEOUT 180)
 endif()

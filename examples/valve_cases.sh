@@ -37,6 +37,12 @@ static_two_level_case() {  # as static_case, started from the same valve solved 
   solve_and_post scene_static_two_level.json static_two_level "$out/valve_static.json"
 }
 
+static_ib_case() {  # 16 kPa in fluid at rest, the paper's static method (where the example has scene_static_ib.json)
+  [[ -s "$here/scene_static_ib.json" ]] || { say "no scene_static_ib.json: no static-ib case"; return 0; }
+  static_network || return 0
+  solve_and_post scene_static_ib.json static_ib "$out/valve_static.json"
+}
+
 quick_case() {  # the static valve network, briefly in fluid: exercises every stage
   static_network || return 0
   solve_and_post scene_quick.json quick "$out/valve_static.json"
@@ -69,9 +75,10 @@ run_valve_cases() {  # run_valve_cases [CASE ...] (default: quick)
       static) static_case ;;
       static-bending) static_bending_case ;;
       static-two-level) static_two_level_case ;;
+      static-ib) static_ib_case ;;
       flow1|flow2|flow3|flow4) dynamic_case "$c" ;;
       dynamic) for f in flow1 flow2 flow3 flow4; do dynamic_case "$f"; done ;;
-      *) echo "usage: $0 [quick|static|static-bending|static-two-level|flow1|flow2|flow3|flow4|dynamic ...]" >&2; exit 2 ;;
+      *) echo "usage: $0 [quick|static|static-bending|static-two-level|static-ib|flow1|flow2|flow3|flow4|dynamic ...]" >&2; exit 2 ;;
     esac
   done
   say "results in ${out}"

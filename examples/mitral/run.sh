@@ -9,6 +9,8 @@
 #     static-bending   the same with bending beams, where the example has fibregen_valve_bending.json
 #     static-two-level the static case started from the same valve solved on a 1 mm mesh first
 #                      (where the example has scene_static_two_level.json)
+#     static-ib        16 kPa on the valve in fluid at rest, the paper's static method
+#                      (where the example has scene_static_ib.json)
 #     flow1 .. flow4   one cycle of a flow setting in the tube; dynamic: all four
 #
 # Tools are taken from $IB_TOOLS, else from PATH, else from build/tools or build-*/tools of
