@@ -150,6 +150,8 @@ def main():
     ap.add_argument("--grid", nargs=3, type=int, default=[32, 32, 64])
     ap.add_argument("--housing-mesh-size", type=float, help="[mm] (default h/2 of the grid)")
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--valve-config", type=Path,
+                    help="fibregen config of the valve (default examples/mitral/fibregen_valve.json), e.g. with bending beams")
     ap.add_argument("--work", type=Path, default=Path("/tmp/cycles_study"))
     ap.add_argument("--results", type=Path, help="analyse this results folder instead of running")
     ap.add_argument("--report", default=ROOT / "docs" / "cycles-study.md", type=Path)
@@ -168,13 +170,15 @@ def main():
     h_mm = 80.0 / a.grid[0]
     housing = a.housing_mesh_size or h_mm / 2
     command = (f"bench/cycles_study.py --flow {a.flow} --cycles {a.cycles} --grid {' '.join(map(str, a.grid))} "
-               f"--housing-mesh-size {housing:g} --threads {a.threads}")
+               f"--housing-mesh-size {housing:g} --threads {a.threads}"
+               + (f" --valve-config {a.valve_config}" if a.valve_config else ""))
     if a.results:
         results = a.results
         wall = None
     else:
         tools = a.tools.resolve()
-        nets = valve_networks(run, tools, a.work / f"networks_housing_{housing:g}mm", "mitral", housing_mesh_size=housing)
+        nets = valve_networks(run, tools, a.work / f"networks_housing_{housing:g}mm", "mitral", housing_mesh_size=housing,
+                              valve_config=a.valve_config)
         sc = flow_scene("mitral", a.flow, nets, a.grid, a.cycles * period, output_every=period / 100 if a.smoke else None)
         sc["flow"]["waveform"] = str(wave)
         sc["time"]["checkpoint_every"] = 50000
