@@ -32,14 +32,16 @@ def read_frame(path) -> tuple[float, np.ndarray]:
     return t, np.fromfile(path, dtype="<f8", offset=64).reshape(-1, 3)
 
 
-def valve_networks(run, tools, work, example, housing_mesh_size=0.55) -> dict:
+def valve_networks(run, tools, work, example, housing_mesh_size=0.55, valve_config=None) -> dict:
     """The valve and housing networks of examples/EXAMPLE's flow scenes, made as
     examples/valve_cases.sh (dynamic_meshes) makes them: the valve at mesh_size 0.8 mm and the
     housing at 0.55 mm (or housing_mesh_size [mm]), both with a 2.5 mm gap, fibregen with the
-    example's configs (the valve's gap check at the scenes' h = 80 mm / 72). run(cmd, log) runs
-    a tool. Kept in work/ once made (give another work/ for another housing size)."""
-    meshes = {"valve": (f"{example}_valve.geo", 0.8, "fibregen_valve.json", ["--grid-spacing", 0.08 / 72]),
-              "housing": (f"{example}_housing.geo", housing_mesh_size, "fibregen_housing.json", [])}
+    example's configs (the valve's gap check at the scenes' h = 80 mm / 72), or the valve with
+    the fibregen config valve_config (a path) instead. run(cmd, log) runs a tool. Kept in work/
+    once made (give another work/ for another housing size or valve config)."""
+    valve_config = Path(valve_config).resolve() if valve_config else ROOT / "examples" / example / "fibregen_valve.json"
+    meshes = {"valve": (f"{example}_valve.geo", 0.8, valve_config, ["--grid-spacing", 0.08 / 72]),
+              "housing": (f"{example}_housing.geo", housing_mesh_size, ROOT / "examples" / example / "fibregen_housing.json", [])}
     work = Path(work)
     work.mkdir(parents=True, exist_ok=True)
     nets = {}
@@ -49,7 +51,7 @@ def valve_networks(run, tools, work, example, housing_mesh_size=0.55) -> dict:
             msh = work / f"{name}.msh"
             run(["gmsh", "-2", ROOT / "geometry" / geo, "-setnumber", "mesh_size", size, "-setnumber", "gap", 2.5,
                  "-format", "msh41", "-o", msh], work / f"gmsh_{name}.log")
-            run([Path(tools) / "fibregen", msh, "--config", ROOT / "examples" / example / config, "--output", net,
+            run([Path(tools) / "fibregen", msh, "--config", config, "--output", net,
                  "--quiet", *extra], work / f"fibregen_{name}.log")
         nets[name] = net
     return nets
