@@ -22,6 +22,16 @@
 // beams at edges (about twice ds^2/R there, ds^2/R on average along the line). A cross beam
 // is "flat" only if every element that contributes to it (bending > 0) is "flat"; an element
 // without bending has no say in the rest shape.
+// Clamped edges (add_clamp_beams, tether groups with "clamp"): a boundary edge gets no cross
+// beam, so a leaflet whose edge is tethered is hinged there: its first row of elements turns
+// about the tethered midpoints without bending any beam (the mitral valve opened that way with
+// bending 1000 and did not recoil, docs/stability.md). At each tethered, clamped boundary
+// midpoint m of an element E with bending, the fibre line c_E - m is continued straight to a
+// ghost point G = 2 m - c_E outside the surface, tethered like m, with the beam c_E - m - G of
+// E's in-fibre EI and a straight rest shape (C = 0: the meshed slope at m is the rest slope).
+// G has no segment and belongs to no element: it only holds the slope. With m and G both held,
+// the discrete clamp sits between them, ds/2 outside the edge (the clamped cantilever of
+// tests/libib/forces/test_beam_forces.cpp).
 #include "construct/network_builder.hpp"
 #include "network/beam_frame.hpp"
 
@@ -59,9 +69,8 @@ bool make_beam(const std::vector<Eigen::Vector3d>& x, Index i, Index k, Index j,
   return true;
 }
 
-}  // namespace
-
-void add_beam_network(NetworkBuilder& b) {
+// Each element's EI per fibre (0 without bending); empty when no region bends.
+std::vector<ElementBending> element_bending(const NetworkBuilder& b) {
   const std::vector<Element>& elements = b.network.elements;
   const std::vector<Eigen::Vector3d>& x = b.points;
   std::vector<ElementBending> bend(elements.size());
@@ -80,20 +89,36 @@ void add_beam_network(NetworkBuilder& b) {
     }
     bend[e].flat = rule.bending_rest == BendingRest::flat;
   }
-  if (!any) return;
+  if (!any) bend.clear();
+  return bend;
+}
 
-  // The (up to two: non-manifold edges were refused) elements around each edge midpoint,
-  // with the slot (0..3 = a1, a3, b1, b3) the midpoint has in each.
-  struct Side {
-    Index element = -1;
-    int slot = 0;
-  };
+// The (up to two: non-manifold edges were refused) elements around each edge midpoint,
+// with the slot (0..3 = a1, a3, b1, b3) the midpoint has in each.
+struct Side {
+  Index element = -1;
+  int slot = 0;
+};
+
+std::vector<std::array<Side, 2>> elements_around_midpoints(const NetworkBuilder& b) {
+  const std::vector<Element>& elements = b.network.elements;
   std::vector<std::array<Side, 2>> around(static_cast<std::size_t>(b.surface_points));
   for (std::size_t e = 0; e < elements.size(); ++e)
     for (int s = 0; s < 4; ++s) {
       auto& sides = around[static_cast<std::size_t>(elements[e].points[static_cast<std::size_t>(s)])];
       sides[sides[0].element < 0 ? 0 : 1] = {static_cast<Index>(e), s};
     }
+  return around;
+}
+
+}  // namespace
+
+void add_beam_network(NetworkBuilder& b) {
+  const std::vector<Element>& elements = b.network.elements;
+  const std::vector<Eigen::Vector3d>& x = b.points;
+  const std::vector<ElementBending> bend = element_bending(b);
+  if (bend.empty()) return;
+  const std::vector<std::array<Side, 2>> around = elements_around_midpoints(b);
 
   std::vector<Beam>& beams = b.network.beams;
   beams.reserve(4 * elements.size());
@@ -125,6 +150,45 @@ void add_beam_network(NetworkBuilder& b) {
   if (degenerate > 0)
     b.warnings.push_back(fmt::format("{}: bending: {} beams left out where the fibre line folds back on itself "
                                      "(no direction along it or across it)", b.config.file, degenerate));
+}
+
+void add_clamp_beams(NetworkBuilder& b) {
+  bool any_clamp = false;
+  for (const TetherRule& t : b.config.tethers) any_clamp = any_clamp || t.clamp;
+  if (!any_clamp) return;
+  const std::vector<ElementBending> bend = element_bending(b);
+  std::vector<double> tether_stiffness(b.points.size(), 0.0);
+  for (const Tether& t : b.network.tethers) tether_stiffness[static_cast<std::size_t>(t.point)] = t.stiffness;
+  const std::vector<std::array<Side, 2>> around = elements_around_midpoints(b);
+  Index made = 0, degenerate = 0;
+  for (std::size_t e = 0; e < bend.size(); ++e) {
+    const auto p = b.network.elements[e].points;  // a copy: add_point below may move b.points
+    for (int s = 0; s < 4; ++s) {
+      const Index m = p[static_cast<std::size_t>(s)];
+      const auto& sides = around[static_cast<std::size_t>(m)];
+      const double EI = bend[e].EI[s / 2];
+      if (sides[1].element >= 0 || !b.clamped_point[static_cast<std::size_t>(m)] || !(EI > 0)) continue;
+      const Eigen::Vector3d ghost = 2 * b.points[static_cast<std::size_t>(m)] - b.points[static_cast<std::size_t>(p[4])];
+      const Index g = b.add_point(ghost);
+      Beam beam;
+      // Straight at rest (C = 0): G is on the line c - m by construction.
+      if (!make_beam(b.points, p[4], m, g, p[s < 2 ? 2 : 0], EI, true, beam)) {
+        b.points.pop_back();
+        ++degenerate;
+        continue;
+      }
+      b.network.tethers.push_back({g, ghost, tether_stiffness[static_cast<std::size_t>(m)]});
+      b.network.beams.push_back(beam);
+      ++made;
+    }
+  }
+  if (degenerate > 0)
+    b.warnings.push_back(fmt::format("{}: clamp: {} edges left unclamped where the element's fibre ends in its "
+                                     "centre or its frame point lies on the fibre line", b.config.file, degenerate));
+  if (made == 0 && degenerate == 0)
+    b.warnings.push_back(fmt::format("{}: tethers: \"clamp\" holds no edge: it clamps the bending beams at "
+                                     "tethered boundary edge midpoints of regions with \"bending\" > 0, and there "
+                                     "are none", b.config.file));
 }
 
 }  // namespace fg

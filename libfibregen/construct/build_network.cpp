@@ -122,6 +122,7 @@ Network build_network(const QuadMesh& mesh, const FibregenConfig& config, std::v
   b.node_point.assign(static_cast<std::size_t>(mesh.num_nodes()), -1);
   add_chord_network(b);
   add_tether_network(b);
+  add_clamp_beams(b);
   b.network.points.resize(3, static_cast<Eigen::Index>(b.points.size()));
   for (std::size_t k = 0; k < b.points.size(); ++k) b.network.points.col(static_cast<Eigen::Index>(k)) = b.points[k];
   return std::move(b.network);

@@ -67,6 +67,13 @@ class Parser {
   // (E h^3 / 12 times the bending factor: the beams' stiffness) must stay finite.
   static constexpr double largest = 1.0e15;
 
+  bool boolean(const Json& object, const std::string& path, const char* key, bool fallback) const {
+    if (!object.contains(key)) return fallback;
+    const Json& v = object.at(key);
+    if (!v.is_boolean()) fail(path + "." + key, fmt::format("expected true or false, got {}", v.dump()));
+    return v.get<bool>();
+  }
+
   std::string string(const Json& object, const std::string& path, const char* key, std::string fallback) const {
     if (!object.contains(key)) return fallback;
     const Json& v = object.at(key);
@@ -179,8 +186,8 @@ FibregenConfig parse_fibregen_config(const std::string& json_text, const std::st
     if (!root["tethers"].is_object()) p.fail("tethers", "expected an object");
     for (const auto& [key, value] : root["tethers"].items()) {
       const std::string at = quoted_path("tethers", key);
-      p.only_keys(value, at, {"stiffness"});
-      config.tethers.push_back({key, p.positive(value, at, "stiffness", true)});
+      p.only_keys(value, at, {"stiffness", "clamp"});
+      config.tethers.push_back({key, p.positive(value, at, "stiffness", true), p.boolean(value, at, "clamp", false)});
     }
   }
   return config;
@@ -208,7 +215,7 @@ std::string resolved_config_json(const FibregenConfig& config) {
   root["chords"] = Json::object();
   for (const auto& c : config.chords) root["chords"][c.pattern] = {{"E", c.E}, {"area", c.area}};
   root["tethers"] = Json::object();
-  for (const auto& t : config.tethers) root["tethers"][t.pattern] = {{"stiffness", t.stiffness}};
+  for (const auto& t : config.tethers) root["tethers"][t.pattern] = {{"stiffness", t.stiffness}, {"clamp", t.clamp}};
   return root.dump();
 }
 

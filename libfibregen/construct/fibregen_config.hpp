@@ -45,6 +45,11 @@ struct ChordRule {
 struct TetherRule {
   std::string pattern;
   double stiffness = 0.0;  // [N/m]
+  // "clamp": a built-in edge for the bending beams (issue 8): where the group's points are
+  // boundary edge midpoints of a region with bending, the fibre line is continued straight to
+  // a tethered point outside the surface, so the leaflet's slope there is held instead of
+  // hinged (construct/beam_network.cpp, add_clamp_beams).
+  bool clamp = false;
 };
 
 struct FibregenConfig {

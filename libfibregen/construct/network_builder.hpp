@@ -29,6 +29,7 @@ struct NetworkBuilder {
   std::vector<char> node_on_surface;    // mesh node is a corner of some quad
   std::vector<Index> region_of_surface; // QuadMesh surface -> network region, or -1 (no quads)
   std::vector<std::size_t> rule_of_region;  // network region -> index into config.surfaces
+  std::vector<char> clamped_point;          // point is on a tether group with "clamp" (tether stage)
 
   Index add_point(const Eigen::Vector3d& x) {
     points.push_back(x);
@@ -53,5 +54,8 @@ void add_surface_network(NetworkBuilder& b);
 void add_beam_network(NetworkBuilder& b);
 void add_chord_network(NetworkBuilder& b);
 void add_tether_network(NetworkBuilder& b);
+// Clamped edges for the bending beams (tether groups with "clamp"; construct/beam_network.cpp);
+// after add_tether_network, as it adds tethered points.
+void add_clamp_beams(NetworkBuilder& b);
 
 }  // namespace fg

@@ -40,14 +40,17 @@ void add_tether_network(NetworkBuilder& b) {
   const std::vector<int> rule = match_rules(patterns, names, "tethers", "group", b.config.file, b.warnings);
 
   std::vector<double> stiffness(b.points.size(), 0.0);  // 0: not tethered
+  b.clamped_point.assign(b.points.size(), 0);
   for (std::size_t g = 0; g < groups.size(); ++g) {
     if (rule[g] < 0) continue;
-    const double k = b.config.tethers[static_cast<std::size_t>(rule[g])].stiffness;
+    const TetherRule& tether_rule = b.config.tethers[static_cast<std::size_t>(rule[g])];
+    const double k = tether_rule.stiffness;
     std::size_t found = 0;
     auto tether = [&](Index p) {
       if (p < 0) return;
       ++found;
       stiffness[static_cast<std::size_t>(p)] = std::max(stiffness[static_cast<std::size_t>(p)], k);
+      if (tether_rule.clamp) b.clamped_point[static_cast<std::size_t>(p)] = 1;
     };
     auto node = [&](MeshIndex n) { tether(b.node_point[static_cast<std::size_t>(n)]); };
     switch (groups[g].kind) {

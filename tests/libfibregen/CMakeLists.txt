@@ -10,6 +10,7 @@ ib_add_test(NAME test_post_output SOURCES post/test_post_output.cpp LIBS fg::pos
 # fibregen (issue 3)
 ib_add_test(NAME test_read_mesh SOURCES mesh/test_read_mesh.cpp LIBS fg::fibregen)
 ib_add_test(NAME test_build_network SOURCES construct/test_build_network.cpp LIBS fg::fibregen)
+ib_add_test(NAME test_clamp_beams SOURCES construct/test_clamp_beams.cpp LIBS fg::fibregen ib::forces)
 ib_add_test(NAME test_sha256 SOURCES construct/test_sha256.cpp LIBS fg::fibregen)
 ib_add_test(NAME test_mesh_checks SOURCES checks/test_mesh_checks.cpp LIBS fg::fibregen)
 ib_add_test(NAME test_fibregen_export SOURCES export/test_export.cpp LIBS fg::fibregen VTK::IOXML)
