@@ -152,6 +152,10 @@ def main():
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--valve-config", type=Path,
                     help="fibregen config of the valve (default examples/mitral/fibregen_valve.json), e.g. with bending beams")
+    ap.add_argument("--back-pressure", type=float, metavar="MMHG",
+                    help="a periodic back pressure of this head in every cycle (flow.back_pressure), from "
+                         "--back-pressure-start within the cycle to its end, 20 ms ramp")
+    ap.add_argument("--back-pressure-start", type=float, default=0.35, metavar="S", help="[s] within the cycle (0.35)")
     ap.add_argument("--work", type=Path, default=Path("/tmp/cycles_study"))
     ap.add_argument("--results", type=Path, help="analyse this results folder instead of running")
     ap.add_argument("--report", default=ROOT / "docs" / "cycles-study.md", type=Path)
@@ -171,7 +175,9 @@ def main():
     housing = a.housing_mesh_size or h_mm / 2
     command = (f"bench/cycles_study.py --flow {a.flow} --cycles {a.cycles} --grid {' '.join(map(str, a.grid))} "
                f"--housing-mesh-size {housing:g} --threads {a.threads}"
-               + (f" --valve-config {a.valve_config}" if a.valve_config else ""))
+               + (f" --valve-config {a.valve_config}" if a.valve_config else "")
+               + (f" --back-pressure {a.back_pressure:g} --back-pressure-start {a.back_pressure_start:g}"
+                  if a.back_pressure else ""))
     if a.results:
         results = a.results
         wall = None
@@ -181,6 +187,9 @@ def main():
                               valve_config=a.valve_config)
         sc = flow_scene("mitral", a.flow, nets, a.grid, a.cycles * period, output_every=period / 100 if a.smoke else None)
         sc["flow"]["waveform"] = str(wave)
+        if a.back_pressure:
+            sc["flow"]["back_pressure"] = {"start": a.back_pressure_start, "value": a.back_pressure * 133.322387415,
+                                           "ramp": 0.02, "periodic": True}
         sc["time"]["checkpoint_every"] = 50000
         a.work.mkdir(parents=True, exist_ok=True)
         (a.work / "scene.json").write_text(json.dumps(sc, indent=1))

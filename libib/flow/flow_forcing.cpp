@@ -20,6 +20,10 @@ FlowForcing::FlowForcing(const Grid& grid, const FlowSpec& spec, double density,
     if (s < length) zone_planes_.push_back(k);
   }
   if (zone_planes_.empty()) throw std::invalid_argument("FlowForcing: the forcing zone holds no grid plane");
+  if (spec.back_pressure.active && spec.back_pressure.periodic &&
+      !(spec.waveform.periodic && spec.back_pressure.start < spec.waveform.time.back()))
+    throw std::invalid_argument("FlowForcing: a periodic back pressure needs a periodic waveform and a start "
+                                "within its first period");
   const auto [a, b] = spec.tube.plane_axes();
   for (double r2 : nodes_.r2) shape_flux_ += (1.0 - r2) * grid.h(a) * grid.h(b);
   if (!(shape_flux_ > 0.0)) throw std::invalid_argument("FlowForcing: the tube section holds no grid node");
@@ -50,10 +54,16 @@ template <class Visit> void FlowForcing::for_each_penalised(double um, Visit&& v
 
 double FlowForcing::u_max(double t) const { return spec_.waveform.at(t) / shape_flux_; }
 
+double FlowForcing::phase_time(double t) const {
+  if (!spec_.back_pressure.periodic) return t;
+  const double period = spec_.waveform.period(), t0 = spec_.waveform.time.front();
+  return t - period * std::floor((t - t0) / period);
+}
+
 double FlowForcing::back_pressure(double t) const {
   const auto& b = spec_.back_pressure;
   if (!pumping(t)) return 0.0;
-  const double s = t - b.start;
+  const double s = phase_time(t) - b.start;
   if (b.ramp <= 0.0 || s >= b.ramp) return b.value;
   return b.value * 0.5 * (1.0 - std::cos(std::numbers::pi * s / b.ramp));  // smooth
 }

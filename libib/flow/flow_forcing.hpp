@@ -36,7 +36,8 @@
 //
 // Back pressure (FlowSpec::back_pressure): from its start the zone's axial force is
 // -p(t) / L_zone instead, a pump of head p against the forward flow (the in-plane components
-// and the wall keep their control; the zone's axial integral terms are frozen).
+// and the wall keep their control; the zone's axial integral terms are frozen). A periodic
+// back pressure ends at each cycle's end, where the zone's control resumes with those terms.
 
 #include "flow/flow_spec.hpp"
 #include "flow/tube_section.hpp"
@@ -68,13 +69,15 @@ class FlowForcing {
 
   double u_max(double t) const;  // centreline target velocity [m/s]
   double back_pressure(double t) const;  // p(t) of the back-pressure phase [Pa]; 0 before it
-  bool pumping(double t) const { return spec_.back_pressure.active && t >= spec_.back_pressure.start; }
+  bool pumping(double t) const { return spec_.back_pressure.active && phase_time(t) >= spec_.back_pressure.start; }
   double kappa() const { return kappa_; }
 
  private:
   // Calls visit(cell, target axial velocity, in the zone's tube section) for every penalised
   // node, always in one order (the order of integral_'s entries).
   template <class Visit> void for_each_penalised(double u_max, Visit&& visit) const;
+  // t, or with a periodic back pressure the time since the start of t's waveform cycle.
+  double phase_time(double t) const;
 
   Grid grid_;
   FlowSpec spec_;

@@ -43,11 +43,15 @@ struct FlowSpec {
   // 3.2.1): from `start` on, the zone stops imposing the flow and pushes against it with a
   // uniform axial force of -p(t) / L_zone, a pump of head p(t) (ramped smoothly over `ramp`),
   // so the fluid can flow back until the valve closes, and the closed valve then carries p.
+  // `periodic`: the phase repeats in every period of the (periodic) waveform, from `start`
+  // within the cycle to the cycle's end, where the zone takes up the flow again (several
+  // cycles with a closing valve, issue 8); `start` must then lie within the first period.
   struct BackPressure {
     bool active = false;
     double start = 0.0;  // [s]
     double value = 0.0;  // p [Pa]
     double ramp = 0.0;   // [s]
+    bool periodic = false;
   } back_pressure;
 };
 

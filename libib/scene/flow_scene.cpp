@@ -70,6 +70,12 @@ FlowSpec parse_flow(JsonReader r, const fs::path& base, const Eigen::Vector3d& b
     f.back_pressure.start = bp->number("start", 0.0, 1.0e9);
     f.back_pressure.value = bp->number("value", -1.0e9, 1.0e9);
     f.back_pressure.ramp = bp->number("ramp", 0.0, 0.0, 1.0e9);
+    f.back_pressure.periodic = bp->boolean("periodic", false);
+    if (f.back_pressure.periodic && !f.waveform.periodic)
+      bp->fail("periodic", "a periodic back pressure repeats with the waveform, which is not periodic (flow.periodic)");
+    if (f.back_pressure.periodic && !(f.back_pressure.start < f.waveform.time.back()))
+      bp->fail("start", fmt::format("a periodic back pressure starts within the waveform's cycle, which ends at {} s; "
+                                    "got {} s", f.waveform.time.back(), f.back_pressure.start));
     bp->finish();
   }
   r.finish();
@@ -140,7 +146,8 @@ json flow_to_json(const FlowSpec& f) {
           {"penalty", f.penalty},
           {"integral_control", f.integral_control}};
   if (f.back_pressure.active)
-    j["back_pressure"] = {{"start", f.back_pressure.start}, {"value", f.back_pressure.value}, {"ramp", f.back_pressure.ramp}};
+    j["back_pressure"] = {{"start", f.back_pressure.start}, {"value", f.back_pressure.value}, {"ramp", f.back_pressure.ramp},
+                          {"periodic", f.back_pressure.periodic}};
   return j;
 }
 

@@ -154,6 +154,31 @@ TEST(FlowForcing, BackPressurePumpsAgainstTheFlowWithItsHead) {
   EXPECT_EQ(forcing.back_pressure(s.t), head);
 }
 
+// A periodic back pressure repeats in every waveform cycle, from its start within the cycle to
+// the cycle's end, ramp included; without "periodic" it stays on once started.
+TEST(FlowForcing, PeriodicBackPressureRepeatsEveryCycle) {
+  auto c = tube_case(8, FlowWaveform{{0.0, 0.75}, {1e-3, 1e-3}, true});
+  c.spec.back_pressure = {true, 0.35, 100.0, 0.02, true};
+  const FlowForcing periodic(c.grid, c.spec, c.params.density, c.dt);
+  c.spec.back_pressure.periodic = false;
+  const FlowForcing once(c.grid, c.spec, c.params.density, c.dt);
+  double worst = 0.0;
+  for (int cycle = 0; cycle < 10; ++cycle)
+    for (double s : {0.0, 0.2, 0.3499, 0.3501, 0.355, 0.36, 0.37, 0.5, 0.7499}) {  // off the switch: t carries rounding
+      const double t = cycle * 0.75 + s;
+      worst = std::max(worst, std::abs(periodic.back_pressure(t) - once.back_pressure(s)));
+      EXPECT_EQ(periodic.pumping(t), s >= 0.35) << "t = " << t;
+    }
+  std::printf("  periodic back pressure: largest difference from the first cycle's %.2e Pa over 10 cycles\n", worst);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(periodic.back_pressure(0.36), 0.0);
+  EXPECT_LT(periodic.back_pressure(0.36), 100.0);  // within the ramp
+  EXPECT_TRUE(once.pumping(0.75 + 0.1));  // one phase: on to the end of the run
+  EXPECT_FALSE(periodic.pumping(0.75 + 0.1));
+  c.spec.back_pressure = {true, 0.8, 100.0, 0.0, true};  // after the cycle's end
+  EXPECT_THROW(FlowForcing(c.grid, c.spec, c.params.density, c.dt), std::invalid_argument);
+}
+
 // Steady Poiseuille flow: the pressure-drop probe between z = 0.6 and 0.9 against
 // 8 mu L Q / (pi R^4), with Q the measured flux. The penalised wall holds the nodes with
 // r >= R at rest, so the effective no-slip radius lies between the last node inside and the

@@ -94,7 +94,10 @@ TEST_F(FlowSceneTest, ParsesTheFlowBlockAndProbes) {
   EXPECT_EQ(b.start, 0.35);
   EXPECT_EQ(b.value, 13332);
   EXPECT_EQ(b.ramp, 0.02);
+  EXPECT_FALSE(b.periodic);
   EXPECT_FALSE(parse(scene()).flow->back_pressure.active);
+  bp["flow"]["back_pressure"]["periodic"] = true;
+  EXPECT_TRUE(parse(ib::scene_to_json(parse(bp))).flow->back_pressure.periodic);
 }
 
 TEST_F(FlowSceneTest, BadInputNamesTheKey) {
@@ -125,6 +128,13 @@ TEST_F(FlowSceneTest, BadInputNamesTheKey) {
   j = scene();
   j["flow"]["back_pressure"] = {{"start", 0.35}, {"value", 1}, {"hold", 1}};
   expect_error(j, {"flow.back_pressure", "hold"});
+  j = scene();
+  j["flow"]["back_pressure"] = {{"start", 1.2}, {"value", 1}, {"periodic", true}};  // the cycle ends at 1 s
+  expect_error(j, {"flow.back_pressure.start", "within the waveform's cycle, which ends at 1 s"});
+  j = scene();
+  j["flow"]["periodic"] = false;
+  j["flow"]["back_pressure"] = {{"start", 0.5}, {"value", 1}, {"periodic", true}};
+  expect_error(j, {"flow.back_pressure.periodic", "not periodic"});
   j = scene();
   j.erase("flow");
   expect_error(j, {"probes[1]", "needs the scene's \"flow\" block"});
