@@ -63,9 +63,13 @@ double FlowForcing::phase_time(double t) const {
 double FlowForcing::back_pressure(double t) const {
   const auto& b = spec_.back_pressure;
   if (!pumping(t)) return 0.0;
-  const double s = phase_time(t) - b.start;
-  if (b.ramp <= 0.0 || s >= b.ramp) return b.value;
-  return b.value * 0.5 * (1.0 - std::cos(std::numbers::pi * s / b.ramp));  // smooth
+  const double phase = phase_time(t), s = phase - b.start;
+  // A periodic phase also ramps down over the last `ramp` of the cycle: released at once, the
+  // closed valve's leaflets, loaded by the full head, spring open into the next forward flow.
+  const double to_end = b.periodic ? spec_.waveform.time.back() - phase : s + b.ramp;
+  const double r = std::min(s, to_end);
+  if (b.ramp <= 0.0 || r >= b.ramp) return b.value;
+  return b.value * 0.5 * (1.0 - std::cos(std::numbers::pi * std::max(r, 0.0) / b.ramp));  // smooth
 }
 
 void FlowForcing::add(double t, const VectorField& u, VectorField& f, double scale) const {

@@ -44,7 +44,8 @@ struct FlowSpec {
   // uniform axial force of -p(t) / L_zone, a pump of head p(t) (ramped smoothly over `ramp`),
   // so the fluid can flow back until the valve closes, and the closed valve then carries p.
   // `periodic`: the phase repeats in every period of the (periodic) waveform, from `start`
-  // within the cycle to the cycle's end, where the zone takes up the flow again (several
+  // within the cycle to the cycle's end (ramped down over the last `ramp` of the cycle, as up
+  // after `start`), where the zone takes up the flow again (several
   // cycles with a closing valve, issue 8); `start` must then lie within the first period.
   struct BackPressure {
     bool active = false;

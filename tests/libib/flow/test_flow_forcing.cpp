@@ -155,7 +155,8 @@ TEST(FlowForcing, BackPressurePumpsAgainstTheFlowWithItsHead) {
 }
 
 // A periodic back pressure repeats in every waveform cycle, from its start within the cycle to
-// the cycle's end, ramp included; without "periodic" it stays on once started.
+// the cycle's end, ramped up after the start and down before the end; without "periodic" it
+// stays on once started.
 TEST(FlowForcing, PeriodicBackPressureRepeatsEveryCycle) {
   auto c = tube_case(8, FlowWaveform{{0.0, 0.75}, {1e-3, 1e-3}, true});
   c.spec.back_pressure = {true, 0.35, 100.0, 0.02, true};
@@ -164,15 +165,20 @@ TEST(FlowForcing, PeriodicBackPressureRepeatsEveryCycle) {
   const FlowForcing once(c.grid, c.spec, c.params.density, c.dt);
   double worst = 0.0;
   for (int cycle = 0; cycle < 10; ++cycle)
-    for (double s : {0.0, 0.2, 0.3499, 0.3501, 0.355, 0.36, 0.37, 0.5, 0.7499}) {  // off the switch: t carries rounding
+    for (double s : {0.0, 0.2, 0.3499, 0.3501, 0.355, 0.36, 0.37, 0.5, 0.72, 0.73, 0.74, 0.7499}) {  // off the switch: t carries rounding
       const double t = cycle * 0.75 + s;
-      worst = std::max(worst, std::abs(periodic.back_pressure(t) - once.back_pressure(s)));
+      // the ramp down over the last 20 ms mirrors the ramp up after the start
+      const double expected = s < 0.73 ? once.back_pressure(s) : once.back_pressure(0.35 + (0.75 - s));
+      worst = std::max(worst, std::abs(periodic.back_pressure(t) - expected));
       EXPECT_EQ(periodic.pumping(t), s >= 0.35) << "t = " << t;
     }
   std::printf("  periodic back pressure: largest difference from the first cycle's %.2e Pa over 10 cycles\n", worst);
   EXPECT_LT(worst, 1e-9);
   EXPECT_GT(periodic.back_pressure(0.36), 0.0);
   EXPECT_LT(periodic.back_pressure(0.36), 100.0);  // within the ramp
+  EXPECT_NEAR(periodic.back_pressure(0.74), 50.0, 1e-9);  // halfway down
+  EXPECT_NEAR(periodic.back_pressure(0.7499), 50.0 * (1.0 - std::cos(std::numbers::pi * 1e-4 / 0.02)), 1e-9);
+  EXPECT_EQ(once.back_pressure(0.74), 100.0);  // one phase: no ramp down
   EXPECT_TRUE(once.pumping(0.75 + 0.1));  // one phase: on to the end of the run
   EXPECT_FALSE(periodic.pumping(0.75 + 0.1));
   c.spec.back_pressure = {true, 0.8, 100.0, 0.0, true};  // after the cycle's end
