@@ -118,9 +118,9 @@ def write_report(path, rows, probes, period, meta):
           f"(range {peaks.min():.1f}–{peaks.max():.1f}), trend {trend('peak'):+.2f} mmHg per cycle; E_kin at the cycle's "
           f"end trend {trend('e_kin_end'):+.2g} J per cycle, largest E_kin trend {trend('e_kin_max'):+.2g} J per cycle, "
           f"largest E_el {later[0]['e_el_max']:.3g} → {later[-1]['e_el_max']:.3g} J (trend {trend('e_el_max'):+.2g} J per "
-          f"cycle; cycles {later[-3]['cycle']}–{later[-1]['cycle']}: "
-          f"{np.polyfit(c[-3:], [r['e_el_max'] for r in later[-3:]], 1)[0]:+.2g}); "
-          f"valve drift since the end of cycle 1 at most {1e3 * max(r['drift_max'] for r in later):.3f} mm, median "
+          + (f"cycle; cycles {later[-3]['cycle']}–{later[-1]['cycle']}: "
+             f"{np.polyfit(c[-3:], [r['e_el_max'] for r in later[-3:]], 1)[0]:+.2g}); " if len(later) >= 3 else "cycle); ")
+          + f"valve drift since the end of cycle 1 at most {1e3 * max(r['drift_max'] for r in later):.3f} mm, median "
           f"trend {trend('drift_median', 1e3):+.3f} mm per cycle.\n")
     f, ax = plt.subplots(1, 2, figsize=(13, 4))
     t, dp = probes["t"], probes["dp"]
