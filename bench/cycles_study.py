@@ -154,8 +154,10 @@ def main():
                     help="fibregen config of the valve (default examples/mitral/fibregen_valve.json), e.g. with bending beams")
     ap.add_argument("--back-pressure", type=float, metavar="MMHG",
                     help="a periodic back pressure of this head in every cycle (flow.back_pressure), from "
-                         "--back-pressure-start within the cycle to its end, 20 ms ramp")
+                         "--back-pressure-start within the cycle to its end")
     ap.add_argument("--back-pressure-start", type=float, default=0.35, metavar="S", help="[s] within the cycle (0.35)")
+    ap.add_argument("--back-pressure-ramp", type=float, default=0.02, metavar="S",
+                    help="[s] up after the start and down before the cycle's end (0.02)")
     ap.add_argument("--work", type=Path, default=Path("/tmp/cycles_study"))
     ap.add_argument("--results", type=Path, help="analyse this results folder instead of running")
     ap.add_argument("--report", default=ROOT / "docs" / "cycles-study.md", type=Path)
@@ -177,7 +179,7 @@ def main():
                f"--housing-mesh-size {housing:g} --threads {a.threads}"
                + (f" --valve-config {a.valve_config}" if a.valve_config else "")
                + (f" --back-pressure {a.back_pressure:g} --back-pressure-start {a.back_pressure_start:g}"
-                  if a.back_pressure else ""))
+                  f" --back-pressure-ramp {a.back_pressure_ramp:g}" if a.back_pressure else ""))
     if a.results:
         results = a.results
         wall = None
@@ -189,7 +191,7 @@ def main():
         sc["flow"]["waveform"] = str(wave)
         if a.back_pressure:
             sc["flow"]["back_pressure"] = {"start": a.back_pressure_start, "value": a.back_pressure * 133.322387415,
-                                           "ramp": 0.02, "periodic": True}
+                                           "ramp": a.back_pressure_ramp, "periodic": True}
         sc["time"]["checkpoint_every"] = 50000
         a.work.mkdir(parents=True, exist_ok=True)
         (a.work / "scene.json").write_text(json.dumps(sc, indent=1))
