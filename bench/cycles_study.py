@@ -40,7 +40,7 @@ from pathlib import Path
 
 import numpy as np
 
-from study_tools import ROOT, flow_scene, read_frame, run, save_figure, valve_crossings, valve_networks, valve_probes
+from study_tools import PA_PER_MMHG, ROOT, flow_scene, read_frame, run, save_figure, valve_crossings, valve_networks, valve_probes
 
 
 def waveform(path):
@@ -190,7 +190,7 @@ def main():
         sc = flow_scene("mitral", a.flow, nets, a.grid, a.cycles * period, output_every=period / 100 if a.smoke else None)
         sc["flow"]["waveform"] = str(wave)
         if a.back_pressure:
-            sc["flow"]["back_pressure"] = {"start": a.back_pressure_start, "value": a.back_pressure * 133.322387415,
+            sc["flow"]["back_pressure"] = {"start": a.back_pressure_start, "value": a.back_pressure * PA_PER_MMHG,
                                            "ramp": a.back_pressure_ramp, "periodic": True}
         sc["time"]["checkpoint_every"] = 50000
         a.work.mkdir(parents=True, exist_ok=True)
