@@ -57,7 +57,9 @@ def cycle_rows(results, period, wave_t, wave_q, valve_points):
     for f in frames:
         ft, _ = read_frame(f)
         frame_times[round(ft / period * 1000)] = f  # keyed by the cycle fraction x 1000
-    n_cycles = int(round(t[-1] / period))
+    # complete cycles only: a run stopped (or still running) part-way through a cycle would
+    # otherwise give that cycle a row whose largest values and end state are not the cycle's
+    n_cycles = int(np.floor(t[-1] / period + 1e-6))
     F = np.interp(np.mod(t, period), wave_t - wave_t[0], wave_q)
     rows, X_first = [], None
     for k in range(n_cycles):
