@@ -3,7 +3,9 @@
 //
 //   ibsolve SCENE.json [--output DIR] [--resume DIR] [--threads N] [--quiet]
 //
-// Exit codes: 0 success, 1 bad input or a run that blew up, 2 bad command line.
+// Exit codes: 0 success, 1 bad input or a run that blew up, 2 bad command line, 128 + the
+// signal's number when SIGINT or SIGTERM stopped the run (130, 143: its last step is then
+// checkpointed, so --resume goes on from it).
 
 #include "console_log.hpp"
 #include "network/input_error.hpp"
@@ -16,6 +18,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -24,6 +27,16 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+// The signal that asked the run to stop (0: none). A signal handler can reach only state with
+// static storage, so this flag is the one file-level variable: the handler writes it, the run
+// reads it through RunOptions::stop_requested after every step.
+volatile std::sig_atomic_t stop_signal = 0;
+
+void request_stop(int sig) {
+  stop_signal = sig;
+  std::signal(sig, SIG_DFL);  // a second one ends the process at once
+}
 
 // FFTW wisdom shared by all runs of this user: plans are measured once per grid size.
 std::string default_wisdom_path() {
@@ -82,6 +95,9 @@ int main(int argc, char** argv) {
   opt.fft_planning = plannings.at(planning);
   opt.wisdom_path = wisdom == "default" ? default_wisdom_path() : wisdom == "none" ? "" : wisdom;
   opt.stop_after_step = stop_after;
+  opt.stop_requested = [] { return stop_signal != 0; };
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
 
   try {
     const ib::Scene scene = ib::read_scene(scene_file);
@@ -99,6 +115,12 @@ int main(int argc, char** argv) {
     if (!summary.ok) {
       spdlog::error("{}", summary.failure);
       return 1;
+    }
+    if (summary.interrupted && stop_signal != 0) {
+      spdlog::warn("ibsolve: stopped by signal {} after step {} (t = {:.6g} s), checkpointed in {}: continue with "
+                   "--resume {}", static_cast<int>(stop_signal), summary.steps, summary.time,
+                   (opt.output_dir / "checkpoint.bin").string(), opt.output_dir.string());
+      return 128 + stop_signal;
     }
     spdlog::info("done: {} steps, t = {:.6g} s, {:.1f} s wall", summary.steps, summary.time, summary.wall_seconds);
     return 0;

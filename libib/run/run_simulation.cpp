@@ -343,7 +343,9 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
       if (forcing) forcing->update(state.t, state.u);
       const std::int64_t n = state.step;
       const bool output = due(n, T.output_stride) || n == T.num_steps;
-      const bool checkpoint = due(n, T.checkpoint_every) && n != T.num_steps;
+      // A stop request (ibsolve: a signal) ends the run here, with a checkpoint of this step.
+      const bool stop = n != T.num_steps && opt.stop_requested && opt.stop_requested();
+      const bool checkpoint = (due(n, T.checkpoint_every) || stop) && n != T.num_steps;
 
       auto t0 = Clock::now();
       std::optional<std::string> bad = guard.check_positions(state.X);
@@ -376,6 +378,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
       progress.update(n, state.t);
       if (settle.active && output && settle.check(state, g.max_speed)) break;
       if (opt.stop_after_step >= 0 && n >= opt.stop_after_step) break;
+      if (stop) break;
     }
   } catch (const std::exception& e) {
     progress.finish();
@@ -418,6 +421,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
                    settle.max_dx, summary.residual, summary.relative_residual);
   }
   summary.steps = state.step;
+  summary.interrupted = interrupted;
   summary.time = state.t;
   summary.wall_seconds = seconds_since(t_start);
   times.total = summary.wall_seconds;

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -30,12 +31,17 @@ struct RunOptions {
   // Stops after this step as if the run were interrupted: no final checkpoint, run.json
   // says "interrupted" (for testing --resume). Negative: run to the end.
   std::int64_t stop_after_step = -1;
+  // Asked after every step of modes dynamic and static-ib (may be empty): true ends the run
+  // at that step with a checkpoint of it, run.json "interrupted", so that --resume goes on
+  // from there and loses nothing (ibsolve sets it on SIGINT and SIGTERM).
+  std::function<bool()> stop_requested;
 };
 
 struct RunSummary {
   bool ok = true;
   std::string failure;  // when !ok: step, time, what blew up, the stiffest spring
   std::int64_t steps = 0;  // index of the last step taken
+  bool interrupted = false;  // stopped before time.end by stop_after_step or stop_requested
   double time = 0.0;       // simulated time reached [s]
   double wall_seconds = 0.0;
   // Mode "static":

@@ -304,6 +304,40 @@ TEST_F(IbsolveCli, RunJsonRecordsThePlacement) {
   EXPECT_FALSE(fs::exists(dir / "far"));
 }
 
+// SIGTERM (as SIGINT) stops a run after the step it arrives in: that step is checkpointed,
+// run.json says "interrupted", stderr says how to go on, the exit code is 128 + 15; --resume
+// then starts from exactly that step.
+TEST_F(IbsolveCli, SignalStopsTheRunWithACheckpointOfItsLastStep) {
+  auto s = scene;
+  s["time"]["end"] = 100.0;  // 10^6 steps: the signal comes long before the end
+  s["time"]["output_every"] = 1e-2;
+  ib::test::write_scene(dir, s);
+  const auto results = dir / "signalled";
+  // Started in the background; signalled once its log shows the loop running (at most 20 s).
+  const std::string script = std::string(IBSOLVE_EXE) + " " + scene_arg() + " --fft-planning estimate -q -o " +
+                             quoted(results) + " > " + quoted(dir / "ibsolve.out") + " 2> " +
+                             quoted(dir / "ibsolve.err") + " & pid=$!; i=0; while [ $i -lt 400 ] && [ \"$(wc -l < " +
+                             quoted(results / "log.txt") + " 2>/dev/null || echo 0)\" -lt 3 ]; do sleep 0.05; " +
+                             "i=$((i+1)); done; kill -TERM $pid; wait $pid; echo $? > " + quoted(dir / "code");
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  const std::string errors = slurp(dir / "ibsolve.err");
+  std::printf("    exit %s    %s", slurp(dir / "code").c_str(), errors.c_str());
+  EXPECT_EQ(std::stoi(slurp(dir / "code")), 143);
+  const auto run = json::parse(slurp(results / "run.json"));
+  EXPECT_EQ(run["status"], "interrupted");
+  const long stopped = run["steps"].get<long>();
+  EXPECT_GE(stopped, 100);  // the log had its row of step 100 (after the header and step 0) before the signal
+  EXPECT_NE(errors.find("stopped by signal 15 after step " + std::to_string(stopped)), std::string::npos);
+  EXPECT_NE(errors.find("--resume"), std::string::npos);
+
+  const auto r = ibsolve(scene_arg() + " --fft-planning estimate -q --resume " + quoted(results) + " --stop-after " +
+                         std::to_string(stopped + 3), dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto resumed = json::parse(slurp(results / "run.json"));
+  EXPECT_EQ(resumed["resumed_from_step"].get<long>(), stopped);
+  EXPECT_EQ(resumed["steps"].get<long>(), stopped + 3);
+}
+
 TEST_F(IbsolveCli, BlowUpExitsOne) {
   ib::test::MembraneSpec spec;
   spec.n = 6;

@@ -26,9 +26,11 @@ std::string slurp(const fs::path& f) {
   return s.str();
 }
 
-// Runs scene j in DIR whole, then interrupted at step 23 (its last checkpoint at step 20) and
-// resumed, and expects the same frames, probes and log, bit for bit.
-void expect_bit_identical_resume(const fs::path& dir, const nlohmann::json& j) {
+// Runs scene j in DIR whole, then interrupted at step 23 and resumed, and expects the same
+// frames, probes and log, bit for bit. Interrupted by --stop-after's option, the run resumes
+// from its last regular checkpoint (step 20); by a stop request (ibsolve: a signal), from the
+// checkpoint of the step it stopped at.
+void expect_bit_identical_resume(const fs::path& dir, const nlohmann::json& j, bool by_stop_request = false) {
   const auto scene = ib::read_scene(ib::test::write_scene(dir, j));
 
   ib::RunOptions opt;
@@ -39,16 +41,23 @@ void expect_bit_identical_resume(const fs::path& dir, const nlohmann::json& j) {
   ASSERT_TRUE(ib::run_simulation(scene, opt).ok);
 
   opt.output_dir = dir / "pieces";
-  opt.stop_after_step = 23;  // interrupted at step 23: the last checkpoint is at step 20
+  int asked = 0;
+  if (by_stop_request) opt.stop_requested = [&asked] { return ++asked >= 23; };  // asked after every step
+  else opt.stop_after_step = 23;
   const auto part = ib::run_simulation(scene, opt);
   ASSERT_TRUE(part.ok);
   EXPECT_EQ(part.steps, 23);
+  EXPECT_TRUE(part.interrupted);
   EXPECT_NE(slurp(dir / "pieces" / "run.json").find("\"interrupted\""), std::string::npos);
   opt.stop_after_step = -1;
+  opt.stop_requested = nullptr;
   opt.resume_dir = dir / "pieces";
   const auto rest = ib::run_simulation(scene, opt);
   ASSERT_TRUE(rest.ok);
   EXPECT_EQ(rest.steps, 40);
+  EXPECT_FALSE(rest.interrupted);
+  const auto resumed = nlohmann::json::parse(slurp(dir / "pieces" / "run.json"));
+  EXPECT_EQ(resumed["resumed_from_step"], by_stop_request ? 23 : 20);
 
   const auto whole = fg::list_frames(dir / "whole"), pieces = fg::list_frames(dir / "pieces");
   ASSERT_EQ(whole.size(), 9u);
@@ -104,6 +113,15 @@ TEST(Resume, FlowSceneWithFluxControlIsBitIdentical) {
                {"zone_centre", 0.035}, {"zone_length", 0.005}};
   j["probes"].push_back({{"name", "q"}, {"type", "flow_rate"}, {"at", 0.02}});
   expect_bit_identical_resume(dir, j);  // fails if the resumed run starts with C = 0
+}
+
+// A stop request (what ibsolve does on SIGINT or SIGTERM) checkpoints the step it stops at, so
+// the resumed run repeats no step and still ends as the uninterrupted one, bit for bit.
+TEST(Resume, StopRequestCheckpointsTheStepItStopsAt) {
+  const auto dir = ib::test::fresh_test_dir("resume_stop_request");
+  auto j = resume_scene(dir, 1e-4);
+  j["initial_velocity"] = {{"type", "taylor-green"}, {"amplitude", 0.02}};
+  expect_bit_identical_resume(dir, j, true);
 }
 
 INSTANTIATE_TEST_SUITE_P(Predictors, ResumeWithPredictor, ::testing::Values("interpolate", "extrapolate", "previous_weights"));
