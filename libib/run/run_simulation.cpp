@@ -345,7 +345,7 @@ RunSummary run_dynamic(const Scene& scene, const RunOptions& opt) {
       const bool output = due(n, T.output_stride) || n == T.num_steps;
       // A stop request (ibsolve: a signal) ends the run here, with a checkpoint of this step.
       const bool stop = n != T.num_steps && opt.stop_requested && opt.stop_requested();
-      const bool checkpoint = (due(n, T.checkpoint_every) || stop) && n != T.num_steps;
+      const bool checkpoint = (due(n, T.checkpoint_every) && n != T.num_steps) || stop;
 
       auto t0 = Clock::now();
       std::optional<std::string> bad = guard.check_positions(state.X);
